@@ -1,0 +1,37 @@
+# deploy_planner — every target builds/refreshes .venv itself on a fresh machine.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
+export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
+export PYTHONHASHSEED := 0
+
+.PHONY: venv demo test validate bench clean
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt requirements-dev.txt setup.py
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -r requirements-dev.txt
+	$(PY) -m pip install -q -e . --no-deps
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/deploy-ops demo
+
+test: $(STAMP)
+	$(PY) -m pytest -q test
+
+validate: $(STAMP)
+	$(PY) -m pytest -q -m validate test --run-validate
+	$(PY) tools/write_validation.py
+
+bench: $(STAMP)
+	-$(PY) -m pip install -q pykep
+	$(PY) bench/run_all.py
+
+clean:
+	rm -rf $(VENV) .numba_cache .pytest_cache
