@@ -13,6 +13,7 @@ THRUST_LIMIT = 4  # low-thrust shape needs more thrust than available
 PROPELLANT_EXHAUSTED = 5  # vehicle would drop below its dry mass
 NOT_CONVERGED = 6  # an inner iteration did not converge
 BAD_INPUT = 7  # candidate variable outside its domain
+NO_RAAN_DRIFT = 8  # relative J2 drift is zero: the RAAN gap can never close
 
 STATUS_NAMES = {
     OK: "ok",
@@ -23,6 +24,7 @@ STATUS_NAMES = {
     PROPELLANT_EXHAUSTED: "propellant exhausted",
     NOT_CONVERGED: "not converged",
     BAD_INPUT: "bad input",
+    NO_RAAN_DRIFT: "no relative RAAN drift",
 }
 
 
