@@ -84,6 +84,8 @@ def phasing_kernel(mu, a1, e1, nu_vehicle, nu_slot, m0, isp, f_bound, r_min, mod
     # circular orbits can start anywhere; elliptic ones wait for periapsis
     t_coast = 0.0 if e1 < 1e-9 else (t1 - t_vehicle) % t1
     r_p1 = a1 * (1.0 - e1)
+    if r_p1 < r_min:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, a1, _leg.PERIGEE_TOO_LOW
     n_rev = 0
     a2 = a1
     t2 = t1
