@@ -19,7 +19,7 @@ returns ``kep`` (see :func:`normalize_kep`):
 MEE are the direct (prograde) set: h, k = tan(i/2) (cos raan, sin raan) grow
 without bound as i -> pi. The conversions stay finite and accurate up to
 i = 180 deg - 1e-6 deg (|h|, |k| ~ 1e8); at i = pi exactly the node is taken on
-the x axis and tan(i/2) is capped at ``TAN_HALF_I_MAX``.
+the x axis and tan(i/2) = ``TAN_HALF_I_MAX`` = tan(pi/2) in floating point.
 """
 import math
 
@@ -28,7 +28,7 @@ from numba import njit
 
 E_TOL = 1e-11  # eccentricity below which an orbit is treated as circular [-]
 I_TOL = 1e-11  # sin(i) below which an orbit is treated as equatorial [-]
-TAN_HALF_I_MAX = 1e16  # tan(i/2) used for an exactly retrograde-equatorial orbit [-]
+TAN_HALF_I_MAX = math.tan(0.5 * math.pi)  # ~1.6e16: tan(i/2) at i = pi (float) [-]
 
 _TWO_PI = 2.0 * math.pi
 
@@ -317,7 +317,7 @@ def kep_to_mee(kep):
     """Modified equinoctial elements mee (6,) from Keplerian kep (6,), i < pi."""
     a, e, i, raan, argp, nu = kep[0], kep[1], kep[2], kep[3], kep[4], kep[5]
     lp = raan + argp
-    t = min(math.tan(0.5 * i), TAN_HALF_I_MAX) if i < math.pi else TAN_HALF_I_MAX
+    t = math.tan(0.5 * i) if i < math.pi else TAN_HALF_I_MAX
     mee = np.empty(6)
     mee[0] = a * (1.0 - e) * (1.0 + e)
     mee[1] = e * math.cos(lp)
