@@ -1,0 +1,163 @@
+"""Single-arc kernels: node grid evaluation, time and mass integration, peak thrust.
+
+Forward: the mass at x = 0 is imposed (wet mass); backward: the mass at x = 1 is
+imposed (dry mass). Mass follows from the delta-v integral V(x) = int |T/m| / xdot dx:
+m(x) = m(0) exp(-V(x) / (Is g0)) (eq. 2.20 integrated exactly in ln m).
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from ...astro.constants import G0_KM
+from ..leg import BAD_INPUT, OK
+from ._frame import orbit_descriptor, reference_frame
+from ._quadrature import dv_cumulative, hermite_cumulative
+from ._shape import shape_point
+
+
+@njit(cache=True, nogil=True)
+def arc_setup(mu, rv1, rv2):
+    """(frame (3, 3), psi [rad], o1 (6,), o2 (6,), status) of the arc rv1 -> rv2.
+
+    status BAD_INPUT when an orbit moves clockwise about the reference normal.
+    """
+    frame, psi, _ = reference_frame(rv1, rv2)
+    o1 = orbit_descriptor(mu, rv1, frame)
+    o2 = orbit_descriptor(mu, rv2, frame)
+    status = OK
+    if o1[4] <= 1e-9 or o2[4] <= 1e-9:
+        status = BAD_INPUT
+    return frame, psi, o1, o2, status
+
+
+@njit(cache=True, nogil=True)
+def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
+    """Evaluate the shape on the n-node grid (n = inv_xd.shape[0]).
+
+    Fills inv_xd = 1/xdot [s], d_inv_xd = d(1/xdot)/dx = -xddot/xdot^3 [s],
+    acc = |T/m|, a_in, a_out [km/s^2]. Returns OK, or BAD_INPUT when xdot^2 <= 0
+    (or is not finite) at some node.
+    """
+    n = inv_xd.shape[0]
+    h = 1.0 / (n - 1)
+    for k in range(n):
+        xd2, xdd, ai, ao, _, _, _, _ = shape_point(mu, k * h, psi, o1, o2, a_s)
+        if not (xd2 > 0.0) or not math.isfinite(xd2) or not math.isfinite(xdd):
+            return BAD_INPUT
+        ix = 1.0 / math.sqrt(xd2)
+        inv_xd[k] = ix
+        d_inv_xd[k] = -xdd * ix * ix * ix
+        a_in[k] = ai
+        a_out[k] = ao
+        acc[k] = math.sqrt(ai * ai + ao * ao)
+    return OK
+
+
+@njit(cache=True, nogil=True)
+def node_masses(dv_cum, isp, mass, backward, out):
+    """Mass at the nodes [kg] from the cumulative delta-v dv_cum [km/s] (n,)."""
+    c = isp * G0_KM
+    n = dv_cum.shape[0]
+    ref = dv_cum[n - 1] if backward else 0.0
+    for k in range(n):
+        out[k] = mass * math.exp((ref - dv_cum[k]) / c)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def peak_of(values):
+    """Maximum of node samples refined by a parabola through the three top nodes."""
+    n = values.shape[0]
+    k = 0
+    for j in range(1, n):
+        if values[j] > values[k]:
+            k = j
+    vmax = values[k]
+    if 0 < k < n - 1:
+        ym = values[k - 1]
+        yp = values[k + 1]
+        den = ym - 2.0 * vmax + yp
+        if den < 0.0:
+            d = 0.5 * (ym - yp) / den
+            vmax = vmax - 0.25 * (ym - yp) * d
+    return vmax
+
+
+@njit(cache=True, nogil=True)
+def arc_integrate(psi, o1, o2, a_s, mu, isp, mass, backward, w):
+    """Time, delta-v, masses and peak thrust of one arc on the grid of w.
+
+    w: work array (7, n): rows 1/xdot, d(1/xdot)/dx, |T/m|, T_in/m, T_out/m,
+    cumulative time / delta-v, node mass (filled on return: row 5 time [s],
+    row 6 mass [kg]; row 2 is then thrust [N]).
+    isp [s], mass [kg] (initial if forward, final if backward).
+    Returns (status, tof [s], dv [km/s], m0 [kg], m1 [kg], peak thrust [N]).
+    """
+    n = w.shape[1]
+    h = 1.0 / (n - 1)
+    st = arc_nodes(mu, psi, o1, o2, a_s, w[0], w[1], w[2], w[3], w[4])
+    if st != OK:
+        return st, np.nan, np.nan, np.nan, np.nan, np.nan
+    # delta-v density |T/m| / xdot, then its cumulative integral into row 6
+    for k in range(n):
+        w[6, k] = w[2, k] * w[0, k]
+    dv = dv_cumulative(h, w[3], w[4], w[0], w[6], w[5])
+    node_masses(w[5], isp, mass, backward, w[6])
+    for k in range(n):
+        w[2, k] *= w[6, k] * 1e3
+    peak = peak_of(w[2])
+    tof = hermite_cumulative(h, w[0], w[1], w[5])
+    return OK, tof, dv, w[6, 0], w[6, n - 1], peak
+
+
+@njit(cache=True, nogil=True)
+def arc_summary(mu, rv1, rv2, a_s, n, isp, mass, backward):
+    """One arc rv1 -> rv2 (6,) [km, km/s] on n nodes, chi8 coefficient a_s.
+
+    Returns (status, psi [rad], tof [s], dv [km/s], m0 [kg], m1 [kg], peak thrust [N]).
+    """
+    frame, psi, o1, o2, st = arc_setup(mu, rv1, rv2)
+    if st != OK:
+        return st, psi, np.nan, np.nan, np.nan, np.nan, np.nan
+    w = np.empty((7, n))
+    st, tof, dv, m0, m1, peak = arc_integrate(psi, o1, o2, a_s, mu, isp, mass, backward, w)
+    return st, psi, tof, dv, m0, m1, peak
+
+
+@njit(cache=True, nogil=True)
+def arc_batch(mu, rv1, rv2, a_s, n, isp, mass, backward, out):
+    """arc_summary for rows of rv1, rv2 (m, 6); a_s, mass (m,); out (m, 7) as arc_summary."""
+    for j in range(rv1.shape[0]):
+        st, psi, tof, dv, m0, m1, peak = arc_summary(mu, rv1[j], rv2[j], a_s[j], n, isp, mass[j], backward)
+        out[j, 0] = st
+        out[j, 1] = psi
+        out[j, 2] = tof
+        out[j, 3] = dv
+        out[j, 4] = m0
+        out[j, 5] = m1
+        out[j, 6] = peak
+    return out
+
+
+@njit(cache=True, nogil=True)
+def arc_states(mu, frame, psi, o1, o2, a_s, x, pos, vel, acc):
+    """Inertial position [km], velocity [km/s], thrust acceleration [km/s^2] at nodes x (n,).
+
+    pos, vel, acc: (n, 3) outputs.
+    """
+    for k in range(x.shape[0]):
+        xd2, xdd, ai, ao, r, rp, z, zp = shape_point(mu, x[k], psi, o1, o2, a_s)
+        xd = math.sqrt(xd2)
+        th = psi * x[k]
+        c = math.cos(th)
+        s = math.sin(th)
+        vt = r * psi
+        vn = math.sqrt(rp * rp + vt * vt)
+        for i in range(3):
+            er = c * frame[0, i] + s * frame[1, i]
+            et = -s * frame[0, i] + c * frame[1, i]
+            ez = frame[2, i]
+            pos[k, i] = r * er + z * ez
+            vel[k, i] = xd * (rp * er + vt * et + zp * ez)
+            acc[k, i] = ai * (rp * er + vt * et) / vn + ao * ez

@@ -1,0 +1,105 @@
+"""Quadratures over the uniform node grid x_k = k h, k = 0..n-1, h = 1/(n-1).
+
+Time (eq. 2.22) uses the cubic Hermite rule with the analytical derivative of the
+integrand; the delta-v integral (which gives the mass through eq. 2.20, since
+d ln m / dx = -|T/m| / (Is g0 xdot)) uses a four-point (cubic Lagrange) rule.
+Both are fourth order, as the seed's AB3-AM4 predictor-corrector, with smaller
+error constants (1/720 and 11/720 against 19/720 per step).
+"""
+import math
+
+from numba import njit
+
+
+@njit(cache=True, nogil=True)
+def hermite_cumulative(h, f, fp, out):
+    """out[k] = integral of f from x_0 to x_k; f, fp = f and df/dx at the nodes (n,)."""
+    n = f.shape[0]
+    out[0] = 0.0
+    c = h * h / 12.0
+    for k in range(n - 1):
+        out[k + 1] = out[k] + 0.5 * h * (f[k] + f[k + 1]) + c * (fp[k] - fp[k + 1])
+    return out[n - 1]
+
+
+@njit(cache=True, nogil=True)
+def fourpoint_cumulative(h, g, out):
+    """out[k] = integral of g from x_0 to x_k with cubic interpolation (n >= 4)."""
+    n = g.shape[0]
+    c = h / 24.0
+    out[0] = 0.0
+    out[1] = c * (9.0 * g[0] + 19.0 * g[1] - 5.0 * g[2] + g[3])
+    for k in range(1, n - 2):
+        out[k + 1] = out[k] + c * (-g[k - 1] + 13.0 * (g[k] + g[k + 1]) - g[k + 2])
+    out[n - 1] = out[n - 2] + c * (g[n - 4] - 5.0 * g[n - 3] + 19.0 * g[n - 2] + 9.0 * g[n - 1])
+    return out[n - 1]
+
+
+# An interval whose thrust vector (T_in, T_out) turns by more than this [rad]
+# holds a near-zero of |T| (a kink of |T/m|); it is integrated on cubic
+# interpolants of the smooth components instead (docs/shape_based.md D8).
+KINK_TURN = 0.35
+KINK_SAMPLES = 32
+
+
+@njit(cache=True, nogil=True)
+def _lagrange4(t, f0, f1, f2, f3):
+    """Cubic through (0, f0), (1, f1), (2, f2), (3, f3) evaluated at t."""
+    a = t * (t - 1.0)
+    b = (t - 2.0) * (t - 3.0)
+    return (-b * (t - 1.0) * f0 / 6.0 + t * b * f1 / 2.0 - a * (t - 3.0) * f2 / 2.0
+            + a * (t - 2.0) * f3 / 6.0)
+
+
+@njit(cache=True, nogil=True)
+def _turn(a_in, a_out, k):
+    """Angle [rad] by which the vector (a_in, a_out) turns between nodes k and k+1."""
+    ai0 = a_in[k]
+    ao0 = a_out[k]
+    ai1 = a_in[k + 1]
+    ao1 = a_out[k + 1]
+    return math.atan2(abs(ai0 * ao1 - ao0 * ai1), ai0 * ai1 + ao0 * ao1)
+
+
+@njit(cache=True, nogil=True)
+def _sub_quadrature(h, k, a_in, a_out, inv_xd):
+    """int over interval k of |T/m| / xdot from cubic interpolants of the components."""
+    n = a_in.shape[0]
+    j0 = min(max(k - 1, 0), n - 4)
+    t0 = float(k - j0)
+    acc = 0.0
+    for m in range(KINK_SAMPLES):
+        t = t0 + (m + 0.5) / KINK_SAMPLES
+        ai = _lagrange4(t, a_in[j0], a_in[j0 + 1], a_in[j0 + 2], a_in[j0 + 3])
+        ao = _lagrange4(t, a_out[j0], a_out[j0 + 1], a_out[j0 + 2], a_out[j0 + 3])
+        ix = _lagrange4(t, inv_xd[j0], inv_xd[j0 + 1], inv_xd[j0 + 2], inv_xd[j0 + 3])
+        acc += math.sqrt(ai * ai + ao * ao) * ix
+    return acc * h / KINK_SAMPLES
+
+
+@njit(cache=True, nogil=True)
+def dv_cumulative(h, a_in, a_out, inv_xd, g, out):
+    """Cumulative int |T/m| / xdot dx over the grid (n >= 4) into out; returns the total.
+
+    a_in, a_out [km/s^2], inv_xd [s] at the nodes; g (n,) holds |T/m| / xdot.
+    Smooth intervals use the four-point rule on g; intervals where the thrust
+    direction turns by more than KINK_TURN use a midpoint rule of KINK_SAMPLES
+    points on the cubic interpolants of a_in, a_out and inv_xd.
+    """
+    n = g.shape[0]
+    fourpoint_cumulative(h, g, out)
+    for k in range(n - 1, 0, -1):
+        out[k] -= out[k - 1]
+    # out[k + 1] is now the increment of interval k. A kink also pollutes the
+    # four-point stencils of the neighbouring intervals: redo k-1, k, k+1. The
+    # end intervals are not tested: |T| = 0 at x = 0, 1 by construction.
+    last = -2
+    for k in range(1, n - 2):
+        if _turn(a_in, a_out, k) > KINK_TURN:
+            for j in range(max(k - 1, last + 1), k + 2):
+                out[j + 1] = _sub_quadrature(h, j, a_in, a_out, inv_xd)
+            last = k + 1
+    out[0] = 0.0
+    for k in range(1, n):
+        out[k] += out[k - 1]
+    return out[n - 1]
