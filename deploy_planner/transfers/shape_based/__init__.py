@@ -9,5 +9,6 @@ Public surface:
   saturate the available thrust, thrusting in sunlight only.
 """
 from .single_arc import arc_profile, single_arc
+from .tof_imposed import tof_imposed_arc
 
-__all__ = ["single_arc", "arc_profile"]
+__all__ = ["single_arc", "arc_profile", "tof_imposed_arc"]
