@@ -9,6 +9,7 @@ Public surface:
   saturate the available thrust, thrusting in sunlight only.
 """
 from .single_arc import arc_profile, single_arc
+from .multi_rev import multi_rev, transfer_profile
 from .tof_imposed import tof_imposed_arc
 
-__all__ = ["single_arc", "arc_profile", "tof_imposed_arc"]
+__all__ = ["single_arc", "arc_profile", "tof_imposed_arc", "multi_rev", "transfer_profile"]

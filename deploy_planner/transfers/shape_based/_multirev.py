@@ -1,0 +1,205 @@
+"""Multi-revolution transfer through intermediate orbits (seed 002 section 4.1.1).
+
+Forward (imposed wet mass): from the current orbit (MEE_1, at the point L_1 where
+thrusting starts), the k-th intermediate orbit is MEE_k = MEE_1 + eta_k (MEE_2 -
+MEE_1) on p, f, g, h, k (eq. 4.4), reached at its eclipse entry; eta_k makes the
+arc's peak thrust equal the available thrust (eq. 4.5), solved by a secant /
+bisection hybrid on the bracket [0, 1] with the inequality (eq. 4.6) as fallback.
+The spacecraft coasts (Kepler) through the eclipse and the next arc starts at the
+eclipse exit (eq. 4.8). Without eclipse the entry/exit point is the fictitious
+one L_k = L_1 (zero-length eclipse). Backward (imposed dry mass) mirrors this from
+the target (eqs. 4.9-4.10): the arc leaves MEE_k at its eclipse exit and arrives
+on the current orbit at its eclipse entry.
+
+Arc records (rows of ``arcs``), all in km, rad, s, kg, N:
+    0-5 departure MEE, 6-11 arrival MEE, 12 eta, 13 arc time, 14 coast time after
+    (forward) / before (backward) the arc, 15 mass at departure, 16 mass at
+    arrival, 17 peak thrust, 18 arc start time from the leg start (backward: < 0).
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from ...astro.constants import DAY
+from ...astro.eclipse import eclipse_entry_exit_mee
+from ...astro.elements import mean_motion, mee_to_cart, true_to_mean, wrap_2pi
+from ...astro.sun import sun_direction
+from ..leg import NOT_CONVERGED, OK, PROPELLANT_EXHAUSTED, THRUST_LIMIT
+from ._arc import arc_integrate, arc_setup
+
+N_REC = 19
+ETA_RTOL = 1e-6  # |peak - T| / T accepted by the eta solve [-]
+ETA_MAX_ITER = 40
+
+
+@njit(cache=True, nogil=True)
+def coast_time(mu, mee, l_from, l_to):
+    """Kepler time [s] from true longitude l_from to l_to (forward, < one period) on mee."""
+    e = math.sqrt(mee[1] * mee[1] + mee[2] * mee[2])
+    lp = math.atan2(mee[2], mee[1])
+    nu0 = wrap_2pi(l_from - lp)
+    dl = wrap_2pi(l_to - l_from)
+    m0 = true_to_mean(nu0, e)
+    m1 = true_to_mean(nu0 + dl, e)
+    a = mee[0] / ((1.0 - e) * (1.0 + e))
+    return wrap_2pi(m1 - m0) / mean_motion(mu, a)
+
+
+@njit(cache=True, nogil=True)
+def shadow_points(mee, sun, radius, use_eclipse, l_default):
+    """(entry L, exit L, has eclipse) on mee; the fictitious point l_default if none."""
+    if use_eclipse:
+        has, l_in, l_out = eclipse_entry_exit_mee(mee, sun, radius)
+        if has:
+            return l_in, l_out, True
+    return l_default, l_default, False
+
+
+@njit(cache=True, nogil=True)
+def _arc_peak(mu, mee_a, mee_b, isp, mass, backward, w):
+    """Arc from mee_a to mee_b (both with their L): (status, tof, m0, m1, peak)."""
+    frame, psi, o1, o2, st = arc_setup(mu, mee_to_cart(mu, mee_a), mee_to_cart(mu, mee_b))
+    if st != OK:
+        return st, np.nan, np.nan, np.nan, np.nan
+    st, tof, dv, m0, m1, peak = arc_integrate(psi, o1, o2, 0.0, mu, isp, mass, backward, w)
+    return st, tof, m0, m1, peak
+
+
+@njit(cache=True, nogil=True)
+def _candidate(mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp, mass, w, mee_k):
+    """Arc between the current orbit and the intermediate orbit at eta.
+
+    cur: current MEE (its L is where the arc starts, forward, or ends, backward);
+    far: MEE of the far end of the whole transfer. end_l: L imposed on the far
+    orbit when eta = 1 (nan: free, eclipse point). Fills mee_k (L included).
+    Returns (status, tof, m0, m1, peak, l_exit): l_exit the eclipse exit
+    (forward) / entry (backward) on mee_k, where the next arc begins.
+    """
+    for j in range(5):
+        mee_k[j] = cur[j] + eta * (far[j] - cur[j])
+    l_in, l_out, has = shadow_points(mee_k, sun, radius, use_eclipse, cur[5])
+    if backward:
+        mee_k[5] = l_out
+        nxt = l_in
+    else:
+        mee_k[5] = l_in
+        nxt = l_out
+    if eta >= 1.0 and not math.isnan(end_l):
+        mee_k[5] = end_l
+        nxt = end_l
+    if backward:
+        st, tof, m0, m1, peak = _arc_peak(mu, mee_k, cur, isp, mass, True, w)
+    else:
+        st, tof, m0, m1, peak = _arc_peak(mu, cur, mee_k, isp, mass, False, w)
+    return st, tof, m0, m1, peak, nxt
+
+
+@njit(cache=True, nogil=True)
+def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_nodes,
+                     use_eclipse, radius, backward, max_arcs, arcs):
+    """Multi-revolution shape-based transfer.
+
+    Forward: mee_start the departure MEE (6,) (L = departure point), mass the
+    wet mass [kg], mee_far the target orbit (its L used only if end_l is not nan).
+    Backward: mee_start the arrival MEE (L = arrival point), mass the dry mass,
+    mee_far the departure orbit. end_l: L [rad] imposed at the far end, nan for
+    free (eclipse point). thrust available [N]; jd0 epoch of mee_start [JD];
+    radius of the shadowing body [km]; arcs (max_arcs, N_REC) output records.
+    Returns (status, n_arcs, mass_far [kg], duration [s], thrust_time [s], eta_fallbacks).
+    """
+    w = np.empty((7, n_nodes))
+    cur = mee_start.copy()
+    mee_k = np.empty(6)
+    best = np.empty(6)
+    m = mass
+    t = 0.0
+    t_thrust = 0.0
+    fallbacks = 0
+    eta_prev = 0.0
+    for k in range(max_arcs):
+        sun = sun_direction(jd0 + t / DAY)
+        # first guess: same absolute step as the previous arc
+        eta = 1.0 if eta_prev <= 0.0 else min(1.0, eta_prev / max(1e-12, 1.0 - eta_prev))
+        lo = 0.0
+        hi = 1.0
+        has_hi = False
+        e_old = 0.0
+        g_old = -thrust
+        done = False
+        found = False
+        for it in range(ETA_MAX_ITER):
+            st, tof, m0, m1, peak, nxt = _candidate(mu, cur, mee_far, eta, sun, radius, use_eclipse,
+                                                    end_l, backward, isp, m, w, mee_k)
+            g = peak - thrust if st == OK else np.inf
+            if g <= 0.0:
+                lo = eta
+                found = True
+                best[:] = mee_k
+                b_tof, b_m0, b_m1, b_peak, b_nxt = tof, m0, m1, peak, nxt
+                if eta >= 1.0:
+                    done = True
+                    break
+                if -g <= ETA_RTOL * thrust:
+                    break
+            else:
+                hi = eta
+                has_hi = True
+            # secant through the last two points, bisection when it leaves the bracket
+            if math.isfinite(g) and g != g_old:
+                prop = eta - g * (eta - e_old) / (g - g_old)
+            else:
+                prop = 0.5 * (lo + hi)
+            if not has_hi and prop >= 1.0:
+                prop = 1.0
+            elif not (lo < prop < hi):
+                prop = 0.5 * (lo + hi)
+            if hi - lo < 1e-13:
+                break
+            e_old = eta
+            g_old = g
+            eta = prop
+        if not found:
+            return NOT_CONVERGED, k, m, t, t_thrust, fallbacks
+        if lo < 1.0 and (hi - lo) >= 1e-13 and abs(b_peak - thrust) > ETA_RTOL * thrust:
+            fallbacks += 1  # eq. 4.6: largest eta found with peak < T
+        if lo <= 0.0:
+            return THRUST_LIMIT, k, m, t, t_thrust, fallbacks
+        eta = lo
+        eta_prev = eta if eta < 1.0 else eta_prev
+        # coast through the eclipse of the intermediate orbit
+        if done:
+            dt_c = 0.0
+        elif backward:
+            dt_c = coast_time(mu, best, b_nxt, best[5])
+        else:
+            dt_c = coast_time(mu, best, best[5], b_nxt)
+        rec = arcs[k]
+        if backward:
+            rec[0:6] = best
+            rec[6:12] = cur
+            rec[18] = t - b_tof
+        else:
+            rec[0:6] = cur
+            rec[6:12] = best
+            rec[18] = t
+        rec[12] = eta
+        rec[13] = b_tof
+        rec[14] = dt_c
+        rec[15] = b_m0
+        rec[16] = b_m1
+        rec[17] = b_peak
+        t_thrust += b_tof
+        if backward:
+            t -= b_tof + dt_c
+            m = b_m0
+        else:
+            t += b_tof + dt_c
+            m = b_m1
+        cur[:] = best
+        cur[5] = b_nxt
+        if done:
+            return OK, k + 1, m, t, t_thrust, fallbacks
+        if not backward and m <= 0.0:
+            return PROPELLANT_EXHAUSTED, k + 1, m, t, t_thrust, fallbacks
+    return NOT_CONVERGED, max_arcs, m, t, t_thrust, fallbacks
