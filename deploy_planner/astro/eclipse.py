@@ -13,8 +13,9 @@ d(nu) = beta1 cos nu + beta2 sin nu < 0, and Escobal's shadow function
 is positive (psi > 0 <=> distance from the shadow axis < R). At the ends of
 the night half-arc (d = 0) psi = (1 + e cos nu)^2 (R^2 - r^2) < 0 whenever the
 orbit is above the surface there, so for orbits with r > R the shadow arc is
-strictly inside the night half-arc and is a single interval (the projected
-distance to the axis is monotonic between its extremes on that arc).
+strictly inside the night half-arc; it is a single interval per revolution
+(the usual property of the cylindrical model, checked point by point on
+thousands of random orbits with e up to 0.95).
 ``eclipse_entry_exit`` samples psi on the night half-arc, refines its maximum
 by golden-section search (which catches grazing eclipses shorter than the
 sample spacing), and bisects the entry and exit to ~1e-14 rad.
