@@ -15,19 +15,24 @@ Choices (docs/validation.md, "J2 drift"):
 - the second leg arrives half a revolution (argument of latitude + pi) after
   its departure point, the Hohmann-like choice of Table 3.1 applied again.
 - a drift in the wrong direction waits for 2 pi minus the gap.
+- anomalies follow :func:`deploy_planner.astro.elements.normalize_kep`.
 """
 import math
 
 import numpy as np
 from numba import njit
 
-from ..astro.elements import kep_to_cart, wrap_2pi
+from ..astro.elements import normalize_kep, wrap_2pi
 from ..astro.j2 import drift_elements, relative_raan_drift_wait, secular_rates
 from ..astro.rocket import propellant_for_dv
 from . import leg as _leg
 from .lambert_leg import lambert_between_states, states_for_leg
 
 PART_NAMES = ("transfer_1", "drift_wait", "transfer_2")
+
+# A wait longer than this [s] (100 years) means the planes do not drift
+# together (e.g. both near-polar): reported as NO_RAAN_DRIFT.
+MAX_DRIFT_WAIT = 100.0 * 365.25 * 86400.0
 
 
 @njit(cache=True, nogil=True)
@@ -44,6 +49,8 @@ def j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2
     status).
     """
     dv = np.zeros(4)
+    kep1 = normalize_kep(kep1)
+    kep2_ref = normalize_kep(kep2_ref)
     arrival = kep2_ref.copy()
     if not (tof1 > 0.0 and tof2 > 0.0 and a_d > 0.0):
         return dv, 0.0, 0.0, 0.0, arrival, _leg.BAD_INPUT
@@ -71,7 +78,7 @@ def j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2
     rate_2, _, _ = secular_rates(mu, radius, j2, kep2_ref[0], kep2_ref[1], kep2_ref[2])
     raan_target = k2_at_1[3] + rate_2 * tof2 if correct_leg2 else k2_at_1[3]
     t_wait = relative_raan_drift_wait(kep_d[3], raan_target, rate_d, rate_2)
-    if not math.isfinite(t_wait):
+    if not t_wait <= MAX_DRIFT_WAIT:
         return dv, prop1, 0.0, 0.0, arrival, _leg.NO_RAAN_DRIFT
     # leg 2: from the vehicle's place on the drifted drift orbit to the target
     kd_end = drift_elements(mu, radius, j2, kep_d, t_wait)

@@ -8,13 +8,18 @@ periapsis, when the arc passes through it, must stay above a minimum radius.
 
 The transfer turns in the sense of the departure orbit's motion (short or
 long way, whichever keeps the angular momentum on the side of orbit 1's).
+
+Anomalies are in the singular-case convention of
+:func:`deploy_planner.astro.elements.normalize_kep`: the true anomaly of an
+eccentric orbit, the argument of latitude of a circular inclined one, the
+true longitude of a circular equatorial one.
 """
 import math
 
 import numpy as np
 from numba import njit
 
-from ..astro.elements import kep_to_cart
+from ..astro.elements import kep_to_cart, normalize_kep
 from ..astro.j2 import drift_elements
 from ..astro.lambert import lambert_kernel
 from ..astro.rocket import propellant_for_dv
@@ -22,7 +27,7 @@ from . import leg as _leg
 
 # |r1 x r2| / (|r1| |r2|) below this: the two points are (anti)parallel and the
 # transfer plane is undefined; the arrival point is nudged along orbit 2 by
-# COLLINEAR_NUDGE [rad], which changes the cost by O(nudge^2).
+# COLLINEAR_NUDGE [rad], which changes the cost by about v * nudge (mm/s in LEO).
 COLLINEAR_EPS = 1e-9
 COLLINEAR_NUDGE = 1e-6
 
@@ -138,6 +143,7 @@ def lambert_leg_batch(mu, radius, j2, kep1, kep2_ref, dt_ref, nu1, nu2, tof, m0,
     status (n,).
     """
     n = tof.shape[0]
+    kep1 = normalize_kep(kep1)
     dv = np.zeros((n, 2))
     prop = np.zeros(n)
     arrival = np.zeros((n, 6))
