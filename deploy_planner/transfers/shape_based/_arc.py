@@ -13,7 +13,7 @@ from ...astro.constants import G0_KM
 from ..leg import BAD_INPUT, OK
 from ._frame import orbit_descriptor, reference_frame
 from ._quadrature import dv_cumulative, hermite_cumulative
-from ._shape import shape_point
+from ._shape import shape_point, shape_point_sc
 
 
 @njit(cache=True, nogil=True)
@@ -41,8 +41,14 @@ def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
     """
     n = inv_xd.shape[0]
     h = 1.0 / (n - 1)
+    cs = math.cos(psi * h)
+    sn = math.sin(psi * h)
+    sth = 0.0
+    cth = 1.0
     for k in range(n):
-        xd2, xdd, ai, ao, _, _, _, _ = shape_point(mu, k * h, psi, o1, o2, a_s)
+        if k > 0:  # rotate theta by psi h; the drift (~ n eps) is far below the quadrature error
+            sth, cth = sth * cs + cth * sn, cth * cs - sth * sn
+        xd2, xdd, ai, ao, _, _, _, _ = shape_point_sc(mu, k * h, sth, cth, psi, o1, o2, a_s)
         if not (xd2 > 0.0) or not math.isfinite(xd2) or not math.isfinite(xdd):
             return BAD_INPUT
         ix = 1.0 / math.sqrt(xd2)

@@ -106,7 +106,8 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     mee_far the departure orbit. end_l: L [rad] imposed at the far end, nan for
     free (eclipse point). thrust available [N]; jd0 epoch of mee_start [JD];
     radius of the shadowing body [km]; arcs (max_arcs, N_REC) output records.
-    Returns (status, n_arcs, mass_far [kg], duration [s], thrust_time [s], eta_fallbacks).
+    Returns (status, n_arcs, mass_far [kg], duration [s], thrust_time [s], eta_fallbacks,
+    arc_evaluations).
     """
     w = np.empty((7, n_nodes))
     cur = mee_start.copy()
@@ -117,6 +118,7 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     t_thrust = 0.0
     fallbacks = 0
     eta_prev = 0.0
+    n_eval = 0
     for k in range(max_arcs):
         sun = sun_direction(jd0 + t / DAY)
         # first guess: same absolute step as the previous arc
@@ -131,6 +133,7 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         for it in range(ETA_MAX_ITER):
             st, tof, m0, m1, peak, nxt = _candidate(mu, cur, mee_far, eta, sun, radius, use_eclipse,
                                                     end_l, backward, isp, m, w, mee_k)
+            n_eval += 1
             g = peak - thrust if st == OK else np.inf
             if g <= 0.0:
                 lo = eta
@@ -160,11 +163,11 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
             g_old = g
             eta = prop
         if not found:
-            return NOT_CONVERGED, k, m, t, t_thrust, fallbacks
+            return NOT_CONVERGED, k, m, t, t_thrust, fallbacks, n_eval
         if lo < 1.0 and (hi - lo) >= 1e-13 and abs(b_peak - thrust) > ETA_RTOL * thrust:
             fallbacks += 1  # eq. 4.6: largest eta found with peak < T
         if lo <= 0.0:
-            return THRUST_LIMIT, k, m, t, t_thrust, fallbacks
+            return THRUST_LIMIT, k, m, t, t_thrust, fallbacks, n_eval
         eta = lo
         eta_prev = eta if eta < 1.0 else eta_prev
         # coast through the eclipse of the intermediate orbit
@@ -199,7 +202,7 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         cur[:] = best
         cur[5] = b_nxt
         if done:
-            return OK, k + 1, m, t, t_thrust, fallbacks
+            return OK, k + 1, m, t, t_thrust, fallbacks, n_eval
         if not backward and m <= 0.0:
-            return PROPELLANT_EXHAUSTED, k + 1, m, t, t_thrust, fallbacks
-    return NOT_CONVERGED, max_arcs, m, t, t_thrust, fallbacks
+            return PROPELLANT_EXHAUSTED, k + 1, m, t, t_thrust, fallbacks, n_eval
+    return NOT_CONVERGED, max_arcs, m, t, t_thrust, fallbacks, n_eval

@@ -23,18 +23,22 @@ from numba import njit
 def orbit_point(theta, orb):
     """Declination and distance of the orbit ``orb`` at azimuth theta [rad].
 
-    orb: descriptor [p km, F, G, node rad, cos_alpha, sin_alpha] (see _frame).
-    Returns (delta, delta', delta'', delta''', s, s', s'', s''') with delta [rad],
-    s [km] and primes d/dtheta (rad^-n).
+    orb: descriptor (8,) [p km, F, G, node rad, cos_alpha, sin_alpha, cos node,
+    sin node] (see _frame). Returns (delta, delta', delta'', delta''', s, s',
+    s'', s''') with delta [rad], s [km] and primes d/dtheta (rad^-n).
     """
+    w = theta - orb[3]
+    return orbit_point_sc(math.sin(w), math.cos(w), orb)
+
+
+@njit(cache=True, nogil=True)
+def orbit_point_sc(sw, cw, orb):
+    """orbit_point from sin and cos of w = theta - node (the grid loop rotates them)."""
     p = orb[0]
     ff = orb[1]
     gg = orb[2]
     ca = orb[4]
     sa = orb[5]
-    w = theta - orb[3]
-    sw = math.sin(w)
-    cw = math.cos(w)
     # declination: delta = atan(g), g = tan(alpha) sin w; (1 + g^2) delta' = g'
     ta = sa / ca
     g0 = ta * sw

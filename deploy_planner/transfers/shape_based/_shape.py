@@ -20,7 +20,7 @@ import math
 from numba import njit
 
 from ._chi import chi8
-from ._orbit import orbit_point
+from ._orbit import orbit_point_sc
 
 
 @njit(cache=True, nogil=True)
@@ -33,8 +33,14 @@ def shape_geometry(x, psi, o1, o2, a_s):
     z, z', z''): km and rad, primes d/dx.
     """
     th = psi * x
-    a0, a1, a2, a3, b0, b1, b2, b3 = orbit_point(th, o1)
-    e0, e1, e2, e3, f0, f1, f2, f3 = orbit_point(th, o2)
+    return shape_geometry_sc(x, math.sin(th), math.cos(th), psi, o1, o2, a_s)
+
+
+@njit(cache=True, nogil=True)
+def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
+    """shape_geometry with sin and cos of theta = psi x given (sth, cth)."""
+    a0, a1, a2, a3, b0, b1, b2, b3 = orbit_point_sc(sth * o1[6] - cth * o1[7], cth * o1[6] + sth * o1[7], o1)
+    e0, e1, e2, e3, f0, f1, f2, f3 = orbit_point_sc(sth * o2[6] - cth * o2[7], cth * o2[6] + sth * o2[7], o2)
     c0, c1, c2, c3 = chi8(x, a_s)
     p2 = psi * psi
     p3 = p2 * psi
@@ -102,6 +108,13 @@ def shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2):
 @njit(cache=True, nogil=True)
 def shape_point(mu, x, psi, o1, o2, a_s):
     """Dynamics at x: (xdot^2, xddot, T_in/m, T_out/m, r, r', z, z') (units as above)."""
-    s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = shape_geometry(x, psi, o1, o2, a_s)
+    th = psi * x
+    return shape_point_sc(mu, x, math.sin(th), math.cos(th), psi, o1, o2, a_s)
+
+
+@njit(cache=True, nogil=True)
+def shape_point_sc(mu, x, sth, cth, psi, o1, o2, a_s):
+    """shape_point with sin and cos of theta = psi x given."""
+    s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s)
     xd2, xdd, a_in, a_out = shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2)
     return xd2, xdd, a_in, a_out, r0, r1, z0, z1

@@ -25,7 +25,8 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
     eclipse: thrust in sunlight only (cylindrical shadow of ``radius`` [km], Sun
     of astro.sun); n_nodes per arc.
     Returns a LegBatch of one candidate; durations (thrust time, coast time) [s];
-    extras: n_rev (arcs), mass_before [kg], peak_thrust [N], eta_fallbacks, arcs
+    extras: n_rev (arcs), mass_before [kg], peak_thrust [N], eta_fallbacks,
+    arc_evaluations (single-arc shape evaluations made by the eta solve), arcs
     (records, see _multirev), departure_jd. profile=True adds the concatenated
     arc profiles (keys of arc_profile plus "arc", t from the leg start).
     """
@@ -34,7 +35,7 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
     start, far = (mee_arr, mee_dep) if backward else (mee_dep, mee_arr)
     end_l = math.nan if free_end else float(far[5])
     arcs = np.zeros((max_arcs, N_REC))
-    st, n, m_far, dur, t_thr, fb = multi_rev_kernel(
+    st, n, m_far, dur, t_thr, fb, n_eval = multi_rev_kernel(
         mu, start.copy(), far.copy(), end_l, float(isp), float(mass), float(thrust), float(jd0),
         int(n_nodes), bool(eclipse), float(radius), bool(backward), int(max_arcs), arcs)
     arcs = arcs[:n].copy()
@@ -60,7 +61,7 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
         status=np.array([st], dtype=np.int64),
         extras={"n_rev": np.array([n]), "mass_before": np.array([m_dep]),
                 "peak_thrust": np.array([arcs[:, 17].max() if n else 0.0]),
-                "eta_fallbacks": np.array([fb]), "arcs": arcs, "departure_jd": np.array([dep_jd])},
+                "eta_fallbacks": np.array([fb]), "arc_evaluations": np.array([n_eval]), "arcs": arcs, "departure_jd": np.array([dep_jd])},
     )
     if profile and n:
         leg.profile = transfer_profile(mu, arcs, isp, backward, profile_nodes)
