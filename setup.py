@@ -11,6 +11,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
     ],
+    package_data={"deploy_planner": ["data/*.yaml"]},
     install_requires=["setuptools", "numpy", "scipy", "numba", "pyyaml", "matplotlib"],
     zip_safe=True,
     maintainer="deploy_planner developers",
