@@ -108,3 +108,14 @@ def test_batch_matches_scalar():
                            TANGENT_ELLIPSE, 0)
         assert prop[j] == r[2] and n_rev[j] == r[7] and status[j] == r[9]
         assert dur[j].sum() == pytest.approx(total_time(r) * 86400.0)
+
+
+@pytest.mark.parametrize("phase", sorted(TABLE_4_9))
+def test_table_4_9_propellant_is_reproduced_by_the_seeds_bookkeeping(phase):
+    """The table's propellant equals each Hohmann transfer's propellant taken
+    from the initial 1000 kg with g0 = 9.81 (docs/validation.md); the model
+    itself keeps the updated-mass bookkeeping checked above."""
+    r = phasing_kernel(MU_EARTH, GEO_A, 0.0, 0.0, math.radians(phase), 1000.0, 3000.0, 0.9,
+                       R_EARTH, CIRCULAR_HOHMANN, 0)
+    seed_reading = 2.0 * 1000.0 * (1.0 - math.exp(-r[0] / (3000.0 * 9.81e-3)))
+    assert seed_reading == pytest.approx(TABLE_4_9[phase][1], rel=5e-5)
