@@ -16,7 +16,7 @@ from ._quadrature import dv_cumulative, hermite_cumulative
 from ._shape import shape_point, shape_point_sc
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def arc_setup(mu, rv1, rv2):
     """(frame (3, 3), psi [rad], o1 (6,), o2 (6,), status) of the arc rv1 -> rv2.
 
@@ -31,7 +31,7 @@ def arc_setup(mu, rv1, rv2):
     return frame, psi, o1, o2, status
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
     """Evaluate the shape on the n-node grid (n = inv_xd.shape[0]).
 
@@ -60,7 +60,7 @@ def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
     return OK
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def node_masses(dv_cum, isp, mass, backward, out):
     """Mass at the nodes [kg] from the cumulative delta-v dv_cum [km/s] (n,)."""
     c = isp * G0_KM
@@ -71,7 +71,7 @@ def node_masses(dv_cum, isp, mass, backward, out):
     return out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def peak_of(values):
     """Maximum of node samples refined by a parabola through the three top nodes."""
     n = values.shape[0]
@@ -90,7 +90,7 @@ def peak_of(values):
     return vmax
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def arc_integrate(psi, o1, o2, a_s, mu, isp, mass, backward, w):
     """Time, delta-v, masses and peak thrust of one arc on the grid of w.
 
@@ -108,7 +108,7 @@ def arc_integrate(psi, o1, o2, a_s, mu, isp, mass, backward, w):
     # delta-v density |T/m| / xdot, then its cumulative integral into row 6
     for k in range(n):
         w[6, k] = w[2, k] * w[0, k]
-    dv = dv_cumulative(h, w[3], w[4], w[0], w[6], w[5])
+    dv = dv_cumulative(h, w[3], w[4], w[2], w[0], w[6], w[5])
     node_masses(w[5], isp, mass, backward, w[6])
     for k in range(n):
         w[2, k] *= w[6, k] * 1e3
@@ -117,7 +117,7 @@ def arc_integrate(psi, o1, o2, a_s, mu, isp, mass, backward, w):
     return OK, tof, dv, w[6, 0], w[6, n - 1], peak
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def arc_summary(mu, rv1, rv2, a_s, n, isp, mass, backward):
     """One arc rv1 -> rv2 (6,) [km, km/s] on n nodes, chi8 coefficient a_s.
 
@@ -131,7 +131,7 @@ def arc_summary(mu, rv1, rv2, a_s, n, isp, mass, backward):
     return st, psi, tof, dv, m0, m1, peak
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def arc_batch(mu, rv1, rv2, a_s, n, isp, mass, backward, out):
     """arc_summary for rows of rv1, rv2 (m, 6); a_s, mass (m,); out (m, 7) as arc_summary."""
     for j in range(rv1.shape[0]):
@@ -146,7 +146,7 @@ def arc_batch(mu, rv1, rv2, a_s, n, isp, mass, backward, out):
     return out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def arc_states(mu, frame, psi, o1, o2, a_s, x, pos, vel, acc):
     """Inertial position [km], velocity [km/s], thrust acceleration [km/s^2] at nodes x (n,).
 

@@ -3,7 +3,7 @@
 Each orbit of an arc (departure, target) is described in the arc's reference
 frame (X, Y, Z), Z normal to the reference plane, by the descriptor
 
-    orb = [p, F, G, node, cos_alpha, sin_alpha, cos(node), sin(node)]
+    orb = [p, F, G, node, cos_alpha, sin_alpha, cos(node), sin(node), tan_alpha]
 
 p the semi-latus rectum [km]; node the reference-frame azimuth of the orbit's
 ascending node on the reference plane [rad]; alpha the inclination of the orbit
@@ -97,7 +97,7 @@ def reference_frame(rv1, rv2):
 
 @njit(cache=True, nogil=True)
 def orbit_descriptor(mu, rv, frame):
-    """Descriptor (8,) of the orbit through rv (layout in the module docstring).
+    """Descriptor (9,) of the orbit through rv (layout in the module docstring).
 
     mu [km^3/s^2], rv (6,) [km, km/s], frame (3, 3) from reference_frame.
     cos_alpha <= 0 means the orbit moves clockwise about Z (not linkable).
@@ -123,7 +123,7 @@ def orbit_descriptor(mu, rv, frame):
     m = _cross(hu, nvec)
     cn = _dot(nvec, xx)
     sn = _dot(nvec, yy)
-    out = np.empty(8)
+    out = np.empty(9)
     out[0] = hh / mu
     out[1] = _dot(ev, nvec)
     out[2] = _dot(ev, m)
@@ -132,4 +132,5 @@ def orbit_descriptor(mu, rv, frame):
     out[5] = sa
     out[6] = math.cos(out[3])
     out[7] = math.sin(out[3])
+    out[8] = sa / out[4] if out[4] != 0.0 else math.inf
     return out

@@ -4,7 +4,8 @@ Forward (imposed wet mass): from the current orbit (MEE_1, at the point L_1 wher
 thrusting starts), the k-th intermediate orbit is MEE_k = MEE_1 + eta_k (MEE_2 -
 MEE_1) on p, f, g, h, k (eq. 4.4), reached at its eclipse entry; eta_k makes the
 arc's peak thrust equal the available thrust (eq. 4.5), solved by a secant /
-bisection hybrid on the bracket [0, 1] with the inequality (eq. 4.6) as fallback.
+bisection hybrid on the bracket [0, 1] (accepting max T in
+[T (1 - eta_rtol), T]) with the inequality (eq. 4.6) as fallback.
 The spacecraft coasts (Kepler) through the eclipse and the next arc starts at the
 eclipse exit (eq. 4.8). Without eclipse the entry/exit point is the fictitious
 one L_k = L_1 (zero-length eclipse). Backward (imposed dry mass) mirrors this from
@@ -29,7 +30,7 @@ from ..leg import NOT_CONVERGED, OK, PROPELLANT_EXHAUSTED, THRUST_LIMIT
 from ._arc import arc_integrate, arc_setup
 
 N_REC = 19
-ETA_RTOL = 1e-6  # |peak - T| / T accepted by the eta solve [-]
+ETA_RTOL = 1e-4  # default |peak - T| / T accepted by the eta solve [-]
 ETA_MAX_ITER = 40
 
 
@@ -97,7 +98,7 @@ def _candidate(mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp
 
 @njit(cache=True, nogil=True)
 def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_nodes,
-                     use_eclipse, radius, backward, max_arcs, arcs):
+                     use_eclipse, radius, backward, max_arcs, eta_rtol, arcs):
     """Multi-revolution shape-based transfer.
 
     Forward: mee_start the departure MEE (6,) (L = departure point), mass the
@@ -105,7 +106,8 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     Backward: mee_start the arrival MEE (L = arrival point), mass the dry mass,
     mee_far the departure orbit. end_l: L [rad] imposed at the far end, nan for
     free (eclipse point). thrust available [N]; jd0 epoch of mee_start [JD];
-    radius of the shadowing body [km]; arcs (max_arcs, N_REC) output records.
+    radius of the shadowing body [km]; eta_rtol the accepted |peak - T| / T [-];
+    arcs (max_arcs, N_REC) output records.
     Returns (status, n_arcs, mass_far [kg], duration [s], thrust_time [s], eta_fallbacks,
     arc_evaluations).
     """
@@ -143,7 +145,7 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
                 if eta >= 1.0:
                     done = True
                     break
-                if -g <= ETA_RTOL * thrust:
+                if -g <= eta_rtol * thrust:
                     break
             else:
                 hi = eta
@@ -164,7 +166,7 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
             eta = prop
         if not found:
             return NOT_CONVERGED, k, m, t, t_thrust, fallbacks, n_eval
-        if lo < 1.0 and (hi - lo) >= 1e-13 and abs(b_peak - thrust) > ETA_RTOL * thrust:
+        if lo < 1.0 and (hi - lo) >= 1e-13 and abs(b_peak - thrust) > eta_rtol * thrust:
             fallbacks += 1  # eq. 4.6: largest eta found with peak < T
         if lo <= 0.0:
             return THRUST_LIMIT, k, m, t, t_thrust, fallbacks, n_eval

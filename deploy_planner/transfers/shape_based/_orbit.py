@@ -19,19 +19,19 @@ import math
 from numba import njit
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def orbit_point(theta, orb):
     """Declination and distance of the orbit ``orb`` at azimuth theta [rad].
 
     orb: descriptor (8,) [p km, F, G, node rad, cos_alpha, sin_alpha, cos node,
-    sin node] (see _frame). Returns (delta, delta', delta'', delta''', s, s',
+    sin node, tan_alpha] (see _frame). Returns (delta, delta', delta'', delta''', s, s',
     s'', s''') with delta [rad], s [km] and primes d/dtheta (rad^-n).
     """
     w = theta - orb[3]
     return orbit_point_sc(math.sin(w), math.cos(w), orb)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def orbit_point_sc(sw, cw, orb):
     """orbit_point from sin and cos of w = theta - node (the grid loop rotates them)."""
     p = orb[0]
@@ -39,27 +39,28 @@ def orbit_point_sc(sw, cw, orb):
     gg = orb[2]
     ca = orb[4]
     sa = orb[5]
-    # declination: delta = atan(g), g = tan(alpha) sin w; (1 + g^2) delta' = g'
-    ta = sa / ca
+    ie0 = 1.0 / (ca * ca * cw * cw + sw * sw)  # 1 / E, E = 1 - sin^2(alpha) cos^2(w)
+    # declination: delta = atan(g), g = tan(alpha) sin w; (1 + g^2) delta' = g',
+    # and 1 + g^2 = E / cos^2(alpha)
+    ta = orb[8]
     g0 = ta * sw
     g1 = ta * cw
-    dd = 1.0 + g0 * g0
+    idd = ca * ca * ie0
     dd1 = 2.0 * g0 * g1
     dd2 = 2.0 * (g1 * g1 - g0 * g0)
     d0 = math.atan(g0)
-    d1 = g1 / dd
-    d2 = (-g0 - dd1 * d1) / dd
-    d3 = (-g1 - dd2 * d1 - 2.0 * dd1 * d2) / dd
+    d1 = g1 * idd
+    d2 = (-g0 - dd1 * d1) * idd
+    d3 = (-g1 - dd2 * d1 - 2.0 * dd1 * d2) * idd
     # argument of latitude from the node: cos u, sin u and u' = cos(alpha) / E
-    e0 = ca * ca * cw * cw + sw * sw
     e1 = 2.0 * sa * sa * sw * cw
     e2 = 2.0 * sa * sa * (cw * cw - sw * sw)
-    sq = math.sqrt(e0)
-    cu = ca * cw / sq
-    su = sw / sq
-    u1 = ca / e0
-    u2 = -ca * e1 / (e0 * e0)
-    u3 = -ca * (e2 * e0 - 2.0 * e1 * e1) / (e0 * e0 * e0)
+    isq = math.sqrt(ie0)
+    cu = ca * cw * isq
+    su = sw * isq
+    u1 = ca * ie0
+    u2 = -u1 * e1 * ie0
+    u3 = -u1 * (e2 - 2.0 * e1 * e1 * ie0) * ie0
     # q = 1 + F cos u + G sin u (eq. 2.77) and its derivatives (eqs. 2.81-2.83)
     qm1 = ff * cu + gg * su
     q0 = 1.0 + qm1

@@ -8,10 +8,11 @@ error constants (1/720 and 11/720 against 19/720 per step).
 """
 import math
 
+import numpy as np
 from numba import njit
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def hermite_cumulative(h, f, fp, out):
     """out[k] = integral of f from x_0 to x_k; f, fp = f and df/dx at the nodes (n,)."""
     n = f.shape[0]
@@ -22,7 +23,7 @@ def hermite_cumulative(h, f, fp, out):
     return out[n - 1]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def fourpoint_cumulative(h, g, out):
     """out[k] = integral of g from x_0 to x_k with cubic interpolation (n >= 4)."""
     n = g.shape[0]
@@ -39,49 +40,56 @@ def fourpoint_cumulative(h, g, out):
 # holds a near-zero of |T| (a kink of |T/m|); it is integrated on cubic
 # interpolants of the smooth components instead (docs/shape_based.md D8).
 KINK_TURN = 0.35
+KINK_COS = math.cos(KINK_TURN)
 KINK_SAMPLES = 32
 
 
-@njit(cache=True, nogil=True)
-def _lagrange4(t, f0, f1, f2, f3):
-    """Cubic through (0, f0), (1, f1), (2, f2), (3, f3) evaluated at t."""
-    a = t * (t - 1.0)
-    b = (t - 2.0) * (t - 3.0)
-    return (-b * (t - 1.0) * f0 / 6.0 + t * b * f1 / 2.0 - a * (t - 3.0) * f2 / 2.0
-            + a * (t - 2.0) * f3 / 6.0)
+def _lagrange_weights():
+    """Cubic-interpolation weights (3, KINK_SAMPLES, 4): interval offset, sample, node."""
+    w = np.empty((3, KINK_SAMPLES, 4))
+    for off in range(3):
+        for m in range(KINK_SAMPLES):
+            t = off + (m + 0.5) / KINK_SAMPLES
+            a = t * (t - 1.0)
+            b = (t - 2.0) * (t - 3.0)
+            w[off, m] = (-b * (t - 1.0) / 6.0, t * b / 2.0, -a * (t - 3.0) / 2.0, a * (t - 2.0) / 6.0)
+    return w
 
 
-@njit(cache=True, nogil=True)
-def _turn(a_in, a_out, k):
-    """Angle [rad] by which the vector (a_in, a_out) turns between nodes k and k+1."""
-    ai0 = a_in[k]
-    ao0 = a_out[k]
-    ai1 = a_in[k + 1]
-    ao1 = a_out[k + 1]
-    return math.atan2(abs(ai0 * ao1 - ao0 * ai1), ai0 * ai1 + ao0 * ao1)
+_W4 = _lagrange_weights()
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
+def _kink(a_in, a_out, acc, k):
+    """True if the vector (a_in, a_out) turns by more than KINK_TURN between nodes k, k+1."""
+    return a_in[k] * a_in[k + 1] + a_out[k] * a_out[k + 1] < KINK_COS * acc[k] * acc[k + 1]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _sub_quadrature(h, k, a_in, a_out, inv_xd):
     """int over interval k of |T/m| / xdot from cubic interpolants of the components."""
     n = a_in.shape[0]
     j0 = min(max(k - 1, 0), n - 4)
-    t0 = float(k - j0)
+    wk = _W4[k - j0]
     acc = 0.0
     for m in range(KINK_SAMPLES):
-        t = t0 + (m + 0.5) / KINK_SAMPLES
-        ai = _lagrange4(t, a_in[j0], a_in[j0 + 1], a_in[j0 + 2], a_in[j0 + 3])
-        ao = _lagrange4(t, a_out[j0], a_out[j0 + 1], a_out[j0 + 2], a_out[j0 + 3])
-        ix = _lagrange4(t, inv_xd[j0], inv_xd[j0 + 1], inv_xd[j0 + 2], inv_xd[j0 + 3])
+        ai = 0.0
+        ao = 0.0
+        ix = 0.0
+        for j in range(4):
+            ai += wk[m, j] * a_in[j0 + j]
+            ao += wk[m, j] * a_out[j0 + j]
+            ix += wk[m, j] * inv_xd[j0 + j]
         acc += math.sqrt(ai * ai + ao * ao) * ix
     return acc * h / KINK_SAMPLES
 
 
-@njit(cache=True, nogil=True)
-def dv_cumulative(h, a_in, a_out, inv_xd, g, out):
+@njit(cache=True, nogil=True, error_model="numpy")
+def dv_cumulative(h, a_in, a_out, acc, inv_xd, g, out):
     """Cumulative int |T/m| / xdot dx over the grid (n >= 4) into out; returns the total.
 
-    a_in, a_out [km/s^2], inv_xd [s] at the nodes; g (n,) holds |T/m| / xdot.
+    a_in, a_out, acc = |T/m| [km/s^2], inv_xd [s] at the nodes; g (n,) holds
+    |T/m| / xdot.
     Smooth intervals use the four-point rule on g; intervals where the thrust
     direction turns by more than KINK_TURN use a midpoint rule of KINK_SAMPLES
     points on the cubic interpolants of a_in, a_out and inv_xd.
@@ -95,7 +103,7 @@ def dv_cumulative(h, a_in, a_out, inv_xd, g, out):
     # end intervals are not tested: |T| = 0 at x = 0, 1 by construction.
     last = -2
     for k in range(1, n - 2):
-        if _turn(a_in, a_out, k) > KINK_TURN:
+        if _kink(a_in, a_out, acc, k):
             for j in range(max(k - 1, last + 1), k + 2):
                 out[j + 1] = _sub_quadrature(h, j, a_in, a_out, inv_xd)
             last = k + 1

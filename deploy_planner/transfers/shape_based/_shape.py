@@ -23,7 +23,7 @@ from ._chi import chi8
 from ._orbit import orbit_point_sc
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def shape_geometry(x, psi, o1, o2, a_s):
     """Shape at x: distance, declination, in-plane radius and height with x-derivatives.
 
@@ -36,7 +36,7 @@ def shape_geometry(x, psi, o1, o2, a_s):
     return shape_geometry_sc(x, math.sin(th), math.cos(th), psi, o1, o2, a_s)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     """shape_geometry with sin and cos of theta = psi x given (sth, cth)."""
     a0, a1, a2, a3, b0, b1, b2, b3 = orbit_point_sc(sth * o1[6] - cth * o1[7], cth * o1[6] + sth * o1[7], o1)
@@ -84,7 +84,7 @@ def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     return s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2):
     """xdot^2, xddot and thrust per unit mass from the shape (eqs. 2.15-2.19).
 
@@ -95,24 +95,26 @@ def shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2):
     """
     p2 = psi * psi
     ir = 1.0 / r0
+    is0 = 1.0 / s0
     s3 = s0 * s0 * s0
     de = s3 * (r0 * p2 - r2 + 2.0 * r1 * r1 * ir)
-    xd2 = mu * r0 / de
-    de1 = 3.0 * s1 / s0 * de + s3 * (r1 * p2 - r3 + (4.0 * r0 * r1 * r2 - 2.0 * r1 * r1 * r1) * ir * ir)
-    xdd = 0.5 * (mu * r1 - xd2 * de1) / de
+    ide = 1.0 / de
+    xd2 = mu * r0 * ide
+    de1 = 3.0 * s1 * is0 * de + s3 * (r1 * p2 - r3 + (4.0 * r0 * r1 * r2 - 2.0 * r1 * r1 * r1) * ir * ir)
+    xdd = 0.5 * (mu * r1 - xd2 * de1) * ide
     a_in = (2.0 * r1 * xd2 * ir + xdd) * math.sqrt(r1 * r1 + r0 * r0 * p2)
-    a_out = z2 * xd2 + z1 * xdd + mu * z0 / s3
+    a_out = z2 * xd2 + z1 * xdd + mu * z0 * is0 * is0 * is0
     return xd2, xdd, a_in, a_out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def shape_point(mu, x, psi, o1, o2, a_s):
     """Dynamics at x: (xdot^2, xddot, T_in/m, T_out/m, r, r', z, z') (units as above)."""
     th = psi * x
     return shape_point_sc(mu, x, math.sin(th), math.cos(th), psi, o1, o2, a_s)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def shape_point_sc(mu, x, sth, cth, psi, o1, o2, a_s):
     """shape_point with sin and cos of theta = psi x given."""
     s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s)

@@ -6,7 +6,7 @@ import numpy as np
 from ...astro.constants import DAY, G0_KM, R_EARTH
 from ...astro.elements import mee_to_cart, mee_to_kep
 from ..leg import OK, LegBatch
-from ._multirev import N_REC, multi_rev_kernel
+from ._multirev import ETA_RTOL, N_REC, multi_rev_kernel
 from .single_arc import arc_profile
 
 PART_NAMES = ("thrust_arcs", "eclipse_coasts")
@@ -14,7 +14,7 @@ PART_NAMES = ("thrust_arcs", "eclipse_coasts")
 
 def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, eclipse=True,
               n_nodes=50, radius=R_EARTH, free_end=True, max_arcs=20000, profile=False,
-              profile_nodes=100):
+              profile_nodes=100, eta_rtol=ETA_RTOL):
     """Multi-revolution transfer from the orbit mee_dep to the orbit mee_arr (MEE (6,) km, rad).
 
     Forward (backward=False): departure at the point mee_dep[5] at epoch jd0 [JD]
@@ -23,7 +23,8 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
     epoch jd0 with dry mass ``mass``; the departure point on mee_dep is its eclipse
     exit (free_end=True) or mee_dep[5]. thrust: available thrust [N]; isp [s];
     eclipse: thrust in sunlight only (cylindrical shadow of ``radius`` [km], Sun
-    of astro.sun); n_nodes per arc.
+    of astro.sun); n_nodes per arc; eta_rtol: each saturated arc's peak thrust
+    is in [thrust (1 - eta_rtol), thrust].
     Returns a LegBatch of one candidate; durations (thrust time, coast time) [s];
     extras: n_rev (arcs), mass_before [kg], peak_thrust [N], eta_fallbacks,
     arc_evaluations (single-arc shape evaluations made by the eta solve), arcs
@@ -37,7 +38,7 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
     arcs = np.zeros((max_arcs, N_REC))
     st, n, m_far, dur, t_thr, fb, n_eval = multi_rev_kernel(
         mu, start.copy(), far.copy(), end_l, float(isp), float(mass), float(thrust), float(jd0),
-        int(n_nodes), bool(eclipse), float(radius), bool(backward), int(max_arcs), arcs)
+        int(n_nodes), bool(eclipse), float(radius), bool(backward), int(max_arcs), float(eta_rtol), arcs)
     arcs = arcs[:n].copy()
     m_dep, m_arr = (m_far, mass) if backward else (mass, m_far)
     duration = abs(dur)

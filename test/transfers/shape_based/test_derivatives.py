@@ -74,7 +74,7 @@ def test_orbit_declination_and_distance_derivatives(case, which):
 def test_orbit_point_matches_seed_spherical_triangle():
     """eqs. 2.43, 2.44, 2.47, 2.48 (departure orbit, node at r1) against the node form."""
     for alpha in (0.05, 0.4, 1.2):
-        orb = np.array([1.0, 0.0, 0.0, 0.0, math.cos(alpha), math.sin(alpha), 1.0, 0.0])
+        orb = np.array([1.0, 0.0, 0.0, 0.0, math.cos(alpha), math.sin(alpha), 1.0, 0.0, math.tan(alpha)])
         psi = 5.0
         for x in (0.1, 0.3, 0.55, 0.8):
             th = psi * x

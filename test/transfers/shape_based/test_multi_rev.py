@@ -25,7 +25,7 @@ def check_structure(leg, thrust, backward):
     arcs = leg.extras["arcs"]
     assert leg.status[0] == OK and arcs.shape[0] == leg.extras["n_rev"][0]
     # every arc but the last one solved (eta = 1) saturates the thrust (eq. 4.5)
-    assert np.all(np.abs(arcs[:-1, 17] - thrust) <= 1e-5 * thrust)
+    assert np.all(arcs[:-1, 17] <= thrust) and np.all(arcs[:-1, 17] >= thrust * (1 - 1e-4))
     assert arcs[-1, 17] <= thrust * (1 + 1e-9) and arcs[-1, 12] == 1.0
     # consecutive arcs share the orbit; mass and time are continuous (eq. 4.8)
     order = arcs[::-1] if backward else arcs
