@@ -119,25 +119,34 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     t = 0.0
     t_thrust = 0.0
     fallbacks = 0
-    eta_prev = 0.0
+    gap = 1.0  # remaining fraction of the initial element gap
+    step1 = 0.0  # previous two steps, as fractions of the initial gap
+    step2 = 0.0
     n_eval = 0
+    # aim at the middle of the accepted band [T (1 - eta_rtol), T]
+    target = thrust * (1.0 - 0.5 * eta_rtol)
     for k in range(max_arcs):
         sun = sun_direction(jd0 + t / DAY)
-        # first guess: same absolute step as the previous arc
-        eta = 1.0 if eta_prev <= 0.0 else min(1.0, eta_prev / max(1e-12, 1.0 - eta_prev))
+        # first guess: the previous steps extrapolated geometrically
+        if step1 <= 0.0:
+            eta = 1.0
+        elif step2 <= 0.0:
+            eta = min(1.0, step1 / gap)
+        else:
+            eta = min(1.0, step1 * step1 / step2 / gap)
         lo = 0.0
         hi = 1.0
         has_hi = False
         e_old = 0.0
-        g_old = -thrust
+        g_old = -target
         done = False
         found = False
         for it in range(ETA_MAX_ITER):
             st, tof, m0, m1, peak, nxt = _candidate(mu, cur, mee_far, eta, sun, radius, use_eclipse,
                                                     end_l, backward, isp, m, w, mee_k)
             n_eval += 1
-            g = peak - thrust if st == OK else np.inf
-            if g <= 0.0:
+            g = peak - target if st == OK else np.inf
+            if st == OK and peak <= thrust:
                 lo = eta
                 found = True
                 best[:] = mee_k
@@ -145,14 +154,13 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
                 if eta >= 1.0:
                     done = True
                     break
-                if -g <= eta_rtol * thrust:
+                if peak >= thrust * (1.0 - eta_rtol):
                     break
             else:
                 hi = eta
                 has_hi = True
-            # secant through the last two points, bisection when it leaves the bracket
             if math.isfinite(g) and g != g_old:
-                prop = eta - g * (eta - e_old) / (g - g_old)
+                prop = eta - g * (eta - e_old) / (g - g_old)  # secant (first: line through 0)
             else:
                 prop = 0.5 * (lo + hi)
             if not has_hi and prop >= 1.0:
@@ -171,7 +179,9 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         if lo <= 0.0:
             return THRUST_LIMIT, k, m, t, t_thrust, fallbacks, n_eval
         eta = lo
-        eta_prev = eta if eta < 1.0 else eta_prev
+        step2 = step1
+        step1 = eta * gap
+        gap *= 1.0 - eta
         # coast through the eclipse of the intermediate orbit
         if done:
             dt_c = 0.0
