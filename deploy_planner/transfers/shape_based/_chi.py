@@ -8,7 +8,7 @@ eq. 2.27 expanded. Both satisfy chi(0) = 0, chi(1) = 1 and chi', chi'', chi'''
 from numba import njit
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def chi7(x):
     """(chi, chi', chi'', chi''') of eq. 2.26 at x in [0, 1] [-]."""
     x2 = x * x
@@ -20,7 +20,7 @@ def chi7(x):
     return c0, c1, c2, c3
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def bump8(x):
     """(B, B', B'', B''') of B(x) = x^4 (1 - x)^4, the a_s term of eq. 2.27 [-]."""
     y = 1.0 - x
@@ -37,7 +37,7 @@ def bump8(x):
     return b0, b1, b2, b3
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def chi8(x, a_s):
     """(chi, chi', chi'', chi''') of eq. 2.27 at x in [0, 1]; a_s = 0 gives chi7 [-]."""
     c0, c1, c2, c3 = chi7(x)

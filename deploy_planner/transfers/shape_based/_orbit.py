@@ -31,7 +31,7 @@ def orbit_point(theta, orb):
     return orbit_point_sc(math.sin(w), math.cos(w), orb)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def orbit_point_sc(sw, cw, orb):
     """orbit_point from sin and cos of w = theta - node (the grid loop rotates them)."""
     p = orb[0]

@@ -36,7 +36,7 @@ def shape_geometry(x, psi, o1, o2, a_s):
     return shape_geometry_sc(x, math.sin(th), math.cos(th), psi, o1, o2, a_s)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     """shape_geometry with sin and cos of theta = psi x given (sth, cth)."""
     a0, a1, a2, a3, b0, b1, b2, b3 = orbit_point_sc(sth * o1[6] - cth * o1[7], cth * o1[6] + sth * o1[7], o1)
@@ -84,7 +84,7 @@ def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     return s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2):
     """xdot^2, xddot and thrust per unit mass from the shape (eqs. 2.15-2.19).
 
@@ -114,7 +114,7 @@ def shape_point(mu, x, psi, o1, o2, a_s):
     return shape_point_sc(mu, x, math.sin(th), math.cos(th), psi, o1, o2, a_s)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def shape_point_sc(mu, x, sth, cth, psi, o1, o2, a_s):
     """shape_point with sin and cos of theta = psi x given."""
     s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s)
