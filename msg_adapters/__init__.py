@@ -1,0 +1,33 @@
+"""Wire schemas of deploy_planner: domain types <-> versioned JSON in std_msgs/String.
+
+Every document carries ``"schema": "<name>@<version>"``; the documents are
+manifest@1, constraints@1, eval_request@1, eval_result@1, plan@1, select@1,
+timeline@1, status@1 and error@1 (docs/wire_formats.md). Decoding validates
+and raises one :class:`DecodeError` whose ``path`` is the JSON path of the
+offending field. :mod:`msg_adapters.topics` holds the topic table and QoS.
+
+Public surface::
+
+    encode(obj) -> str                  decode(text, expected=None) -> object
+    decode_manifest(text), decode_constraints(text), ... one per schema
+    load_manifest_yaml(path), load_constraints_yaml(path), load_yaml(path)
+    report(exc, topic, raw) -> ErrorReport (the error@1 record of a rejection)
+"""
+from .codec import (DOCUMENTS, decode, decode_constraints, decode_error, decode_eval_request,
+                    decode_eval_result, decode_manifest, decode_plan, decode_select,
+                    decode_status, decode_timeline, decode_tree, encode, encode_doc)
+from .errors import DecodeError
+from .messages import (ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef, Selection,
+                       Status, TimelineMessage)
+from .status import report
+from .yaml_io import (dump_yaml, load_constraints_yaml, load_manifest_yaml, load_select_yaml,
+                      load_yaml, parse_yaml)
+
+__all__ = [
+    "DOCUMENTS", "DecodeError", "ErrorReport", "EvalRequest", "EvalResult", "PlanSet",
+    "ProblemRef", "Selection", "Status", "TimelineMessage", "decode", "decode_constraints",
+    "decode_error", "decode_eval_request", "decode_eval_result", "decode_manifest", "decode_plan",
+    "decode_select", "decode_status", "decode_timeline", "decode_tree", "dump_yaml", "encode",
+    "encode_doc", "load_constraints_yaml", "load_manifest_yaml", "load_select_yaml", "load_yaml",
+    "parse_yaml", "report",
+]

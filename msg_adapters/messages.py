@@ -1,0 +1,113 @@
+"""Wire-level records that have no counterpart in :mod:`deploy_planner.model`.
+
+The planner, evaluators and consoles exchange these besides the domain types;
+they are plain frozen dataclasses (value equality) and hold no behaviour
+beyond conversions.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional, Tuple
+
+
+@dataclass(frozen=True)
+class ProblemRef:
+    """Which planning problem a batch belongs to: the run and the manifest it plans."""
+
+    run_id: str
+    manifest_id: str
+
+
+@dataclass(frozen=True)
+class EvalRequest:
+    """A batch of candidate vectors (n x k floats) to evaluate, with a request id.
+
+    ``want_legs`` asks the evaluator for per-candidate leg details as well.
+    """
+
+    request_id: str
+    problem: ProblemRef
+    candidates: Tuple[Tuple[float, ...], ...]
+    want_legs: bool = False
+
+    def as_array(self):
+        """Candidates as a float64 array (n, k)."""
+        import numpy as np
+
+        return np.asarray(self.candidates, dtype=float)
+
+
+@dataclass(frozen=True)
+class EvalResult:
+    """Costs (n x 2: propellant [kg], duration [d]) for the request ``request_id``.
+
+    ``legs``: None, or per candidate the tuple of its :class:`~deploy_planner.model.Leg`.
+    """
+
+    request_id: str
+    problem: ProblemRef
+    costs: Tuple[Tuple[float, float], ...]
+    legs: Optional[tuple] = None
+    evaluator: str = ""
+
+    def costs_array(self):
+        import numpy as np
+
+        return np.asarray(self.costs, dtype=float).reshape(-1, 2)
+
+
+@dataclass
+class PlanSet:
+    """The Pareto front of one planning run (plan@1): plans for ``manifest_id``,
+    around central body ``body`` (for the arrival-orbit checks)."""
+
+    run_id: str
+    manifest_id: str
+    plans: list
+    body: str = "earth"
+
+
+@dataclass(frozen=True)
+class Selection:
+    """Which plan of run ``run_id`` to schedule: an index into the front or a policy."""
+
+    run_id: str
+    plan_index: Optional[int] = None
+    policy: Optional[str] = None
+
+
+@dataclass
+class TimelineMessage:
+    """A :class:`~deploy_planner.model.Timeline` with the run and manifest it belongs to."""
+
+    run_id: str
+    manifest_id: str
+    timeline: object
+
+
+@dataclass(frozen=True)
+class Status:
+    """Progress of a planning run. ``hypervolume`` and ``eta_s`` [s] are None when unknown."""
+
+    run_id: str
+    state: str
+    generation: int
+    evaluations: int
+    front_size: int
+    hypervolume: Optional[float] = None
+    eta_s: Optional[float] = None
+    node: str = ""
+
+
+@dataclass(frozen=True)
+class ErrorReport:
+    """A rejected input: the offending message's schema (if readable) and topic, the
+    JSON path of the field, the reason, and the raw text (truncated, see ``raw_truncated``)."""
+
+    topic: str
+    path: str
+    reason: str
+    raw: str
+    source_schema: Optional[str] = None
+    raw_truncated: bool = False
+    node: str = ""

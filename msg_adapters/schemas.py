@@ -1,0 +1,286 @@
+"""JSON Schemas (Draft 2020-12) of the wire documents, and jsonschema errors -> DecodeError.
+
+The schemas state types, required fields, ranges and ``additionalProperties:
+false``; cross-field physics (periapsis above the surface, payload within
+capacity, order versus releases, epochs in sequence) is checked by hand in
+the per-document modules. Every schema is written for version 1.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Any, Dict
+
+from jsonschema import Draft202012Validator, validators
+from jsonschema.exceptions import ValidationError, best_match
+
+from deploy_planner.astro.bodies import BODIES
+from deploy_planner.model import PROPULSION_KINDS
+
+from .errors import DecodeError, format_path
+
+#: Longest raw text kept in an error@1 report.
+RAW_LIMIT = 1024
+
+ID = {"type": "string", "minLength": 1, "maxLength": 128, "pattern": "^[^\\u0000-\\u001f\\u007f]+$"}
+NAME = {"type": "string", "minLength": 1, "maxLength": 64, "pattern": "^[a-z][a-z0-9_]*$"}
+EPOCH = {"type": "string", "minLength": 4, "maxLength": 40}
+NUMBER = {"type": "number"}
+POSITIVE = {"type": "number", "exclusiveMinimum": 0}
+NON_NEGATIVE = {"type": "number", "minimum": 0}
+COUNT = {"type": "integer", "minimum": 0}
+
+
+def _obj(properties: Dict[str, Any], required=(), **extra) -> Dict[str, Any]:
+    return {"type": "object", "properties": properties, "required": list(required),
+            "additionalProperties": False, **extra}
+
+
+def _nullable(schema: Dict[str, Any]) -> Dict[str, Any]:
+    return {"anyOf": [schema, {"type": "null"}]}
+
+
+ORBIT = _obj({
+    "a": POSITIVE,
+    "e": {"type": "number", "minimum": 0, "exclusiveMaximum": 1},
+    "i": {"type": "number", "minimum": 0, "maximum": 180},
+    "raan": NUMBER, "argp": NUMBER, "nu": NUMBER,
+    "ltan_h": {"type": ["number", "null"], "minimum": 0, "exclusiveMaximum": 24},
+}, required=("a", "e", "i"))
+
+LEG = _obj({
+    "kind": NAME,
+    "propellant": NON_NEGATIVE,
+    "durations": {"type": "object", "propertyNames": NAME, "additionalProperties": NON_NEGATIVE},
+    "dv": {"type": "array", "items": NUMBER, "maxItems": 64},
+    "variables": {"type": "object", "propertyNames": NAME, "additionalProperties": NUMBER},
+}, required=("kind", "propellant", "durations"))
+
+PROBLEM = _obj({"run_id": ID, "manifest_id": ID}, required=("run_id", "manifest_id"))
+
+_HEADER = {"schema": {"type": "string"}}
+
+MANIFEST = _obj({
+    **_HEADER,
+    "id": ID,
+    "body": {"enum": sorted(BODIES)},
+    "strategy": NAME,
+    "start_epoch": EPOCH,
+    "vehicle": _obj({
+        "dry_mass": POSITIVE,
+        "propellant": NON_NEGATIVE,
+        "isp": POSITIVE,
+        "thrust": NON_NEGATIVE,
+        "n_thrusters": {"type": "integer", "minimum": 1, "maximum": 1000},
+        "propulsion": {"enum": list(PROPULSION_KINDS)},
+        "payload_capacity": {"type": ["number", "null"], "exclusiveMinimum": 0},
+    }, required=("dry_mass", "propellant", "isp")),
+    "start_orbit": ORBIT,
+    "satellites": {"type": "array", "minItems": 1, "maxItems": 1000, "items": _obj({
+        "id": ID, "mass": POSITIVE, "orbit": ORBIT,
+        "slot": {"type": ["number", "null"]},
+    }, required=("id", "mass", "orbit"))},
+    "disposal_orbit": _nullable(ORBIT),
+}, required=("schema", "id", "start_epoch", "vehicle", "start_orbit", "satellites"))
+
+CONSTRAINTS = _obj({
+    **_HEADER,
+    "max_mission_days": {"type": ["number", "null"], "exclusiveMinimum": 0},
+    "max_release_days": {"type": "object", "propertyNames": ID, "additionalProperties": POSITIVE,
+                         "maxProperties": 1000},
+    "propellant_budget": {"type": ["number", "null"], "exclusiveMinimum": 0},
+    "penalty_factor": POSITIVE,
+    "optimiser": {"type": "object"},
+}, required=("schema",))
+
+EVAL_REQUEST = _obj({
+    **_HEADER,
+    "request_id": ID,
+    "problem": PROBLEM,
+    # rows checked by hand (evaluation.number_matrix): jsonschema costs ~20 us per number
+    "candidates": {"type": "array", "minItems": 1, "maxItems": 100000},
+    "want_legs": {"type": "boolean"},
+}, required=("schema", "request_id", "problem", "candidates"))
+
+EVAL_RESULT = _obj({
+    **_HEADER,
+    "request_id": ID,
+    "problem": PROBLEM,
+    "costs": {"type": "array", "minItems": 1, "maxItems": 100000},  # rows checked by hand
+    "legs": _nullable({"type": "array", "maxItems": 100000,
+                       "items": {"type": "array", "maxItems": 1001, "items": LEG}}),
+    "evaluator": {"type": "string", "maxLength": 128},
+}, required=("schema", "request_id", "problem", "costs"))
+
+RELEASE = _obj({
+    "satellite_id": ID, "leg": LEG, "epoch": EPOCH, "arrival": ORBIT, "mass_after": POSITIVE,
+}, required=("satellite_id", "leg", "epoch", "arrival", "mass_after"))
+
+PLAN_ITEM = _obj({
+    "order": {"type": "array", "minItems": 1, "maxItems": 1000, "items": ID},
+    "releases": {"type": "array", "maxItems": 1000, "items": RELEASE},
+    "propellant": NON_NEGATIVE,
+    "duration": NON_NEGATIVE,
+    "feasible": {"type": "boolean"},
+    "violations": {"type": "array", "maxItems": 1000, "items": {"type": "string", "maxLength": 512}},
+    "disposal": _nullable(LEG),
+}, required=("order", "releases", "propellant", "duration", "feasible"))
+
+PLAN = _obj({
+    **_HEADER,
+    "run_id": ID,
+    "manifest_id": ID,
+    "body": {"enum": sorted(BODIES)},
+    "plans": {"type": "array", "maxItems": 10000, "items": PLAN_ITEM},
+}, required=("schema", "run_id", "manifest_id", "plans"))
+
+SELECTION_POLICIES = ("min_propellant", "min_duration", "knee")
+
+SELECT = _obj({
+    **_HEADER,
+    "run_id": ID,
+    "plan_index": {"type": ["integer", "null"], "minimum": 0},
+    "policy": {"enum": [*SELECTION_POLICIES, None]},
+}, required=("schema", "run_id"))
+
+EVENT_KINDS = ("burn", "coast", "drift_wait", "phasing", "release", "disposal")
+
+TIMELINE = _obj({
+    **_HEADER,
+    "run_id": ID,
+    "manifest_id": ID,
+    "plan_index": COUNT,
+    "events": {"type": "array", "maxItems": 100000, "items": _obj({
+        "kind": {"enum": list(EVENT_KINDS)},
+        "start": EPOCH, "end": EPOCH,
+        "satellite_id": {"anyOf": [ID, {"type": "null"}]},
+        "details": {"type": "object"},
+    }, required=("kind", "start", "end"))},
+}, required=("schema", "run_id", "manifest_id", "plan_index", "events"))
+
+RUN_STATES = ("idle", "running", "finished", "aborted")
+
+STATUS = _obj({
+    **_HEADER,
+    "run_id": ID,
+    "node": {"type": "string", "maxLength": 128},
+    "state": {"enum": list(RUN_STATES)},
+    "generation": COUNT,
+    "evaluations": COUNT,
+    "front_size": COUNT,
+    "hypervolume": {"type": ["number", "null"], "minimum": 0},
+    "eta_s": {"type": ["number", "null"], "minimum": 0},
+}, required=("schema", "run_id", "state", "generation", "evaluations", "front_size"))
+
+ERROR = _obj({
+    **_HEADER,
+    "source_schema": {"type": ["string", "null"], "maxLength": 128},
+    "topic": {"type": "string", "maxLength": 256},
+    "path": {"type": "string", "maxLength": 1024},
+    "reason": {"type": "string", "maxLength": 2048},
+    "raw": {"type": "string", "maxLength": RAW_LIMIT},
+    "raw_truncated": {"type": "boolean"},
+    "node": {"type": "string", "maxLength": 128},
+}, required=("schema", "topic", "path", "reason", "raw"))
+
+#: schema name -> JSON Schema of its (only) version 1.
+SCHEMAS: Dict[str, Dict[str, Any]] = {
+    "manifest": MANIFEST, "constraints": CONSTRAINTS, "eval_request": EVAL_REQUEST,
+    "eval_result": EVAL_RESULT, "plan": PLAN, "select": SELECT, "timeline": TIMELINE,
+    "status": STATUS, "error": ERROR,
+}
+
+
+def _is_integer(checker, instance) -> bool:
+    # Draft 2020-12 counts 1.0 (and 1e308) as an integer; on the wire an integer is written as one.
+    return isinstance(instance, int) and not isinstance(instance, bool)
+
+
+#: Draft 2020-12 with a strict "integer" type.
+StrictValidator = validators.extend(
+    Draft202012Validator,
+    type_checker=Draft202012Validator.TYPE_CHECKER.redefine("integer", _is_integer))
+
+
+@lru_cache(maxsize=None)
+def validator(name: str):
+    """The (cached) validator of schema ``name``."""
+    schema = {"$schema": "https://json-schema.org/draft/2020-12/schema", **SCHEMAS[name]}
+    Draft202012Validator.check_schema(schema)
+    return StrictValidator(schema)
+
+
+def validate(name: str, doc: Any, schema_text: str) -> None:
+    """Validate ``doc`` against the schema ``name``; raise DecodeError at the offending path."""
+    err = best_match(validator(name).iter_errors(doc))
+    if err is not None:
+        raise to_decode_error(err, schema_text)
+
+
+def to_decode_error(err: ValidationError, schema_text: str = None) -> DecodeError:
+    """Translate one jsonschema error into a DecodeError whose path names the field."""
+    # anyOf (nullable fields): report the most specific branch error.
+    while err.context:
+        err = min(err.context, key=lambda e: (-len(e.absolute_path), str(e.validator)))
+    parts = list(err.absolute_path)
+    kind = err.validator
+    if kind == "required" and isinstance(err.instance, dict):
+        missing = [p for p in err.validator_value if p not in err.instance]
+        parts.append(missing[0])
+        return DecodeError(format_path(parts), "required field is missing", schema_text)
+    if kind == "additionalProperties" and isinstance(err.instance, dict):
+        known = set(err.schema.get("properties", {}))
+        extra = sorted(k for k in err.instance if k not in known)
+        if extra:
+            parts.append(extra[0])
+            return DecodeError(format_path(parts), "unknown field", schema_text)
+    if "propertyNames" in err.absolute_schema_path and isinstance(err.instance, str):
+        parts.append(err.instance)
+        return DecodeError(format_path(parts), f"invalid key: {_short(err.message)}", schema_text)
+    if kind == "type":
+        return DecodeError(format_path(parts), f"must be of type {_types(err.validator_value)}, "
+                           f"got {_json_type(err.instance)}", schema_text)
+    template = _MESSAGES.get(kind)
+    if template is not None:
+        inst = err.instance
+        size = len(inst) if isinstance(inst, (list, dict, str)) else None
+        return DecodeError(format_path(parts), template.format(v=err.validator_value, size=size,
+                                                               got=_short(repr(inst), 60)),
+                           schema_text)
+    return DecodeError(format_path(parts), _short(err.message), schema_text)
+
+
+_MESSAGES = {
+    "minimum": "must be >= {v}, got {got}",
+    "maximum": "must be <= {v}, got {got}",
+    "exclusiveMinimum": "must be > {v}, got {got}",
+    "exclusiveMaximum": "must be < {v}, got {got}",
+    "enum": "must be one of {v}, got {got}",
+    "minItems": "too short: needs at least {v} items, got {size}",
+    "maxItems": "too long: at most {v} items, got {size}",
+    "minLength": "too short: at least {v} characters",
+    "maxLength": "too long: at most {v} characters, got {size}",
+    "maxProperties": "too many fields: at most {v}, got {size}",
+    "pattern": "{got} does not match {v}",
+}
+
+
+def _types(v) -> str:
+    return " or ".join(v) if isinstance(v, list) else str(v)
+
+
+def _json_type(x) -> str:
+    if x is None:
+        return "null"
+    if isinstance(x, bool):
+        return "boolean"
+    if isinstance(x, (int, float)):
+        return "number"
+    if isinstance(x, str):
+        return "string"
+    if isinstance(x, list):
+        return "array"
+    return "object"
+
+
+def _short(message: str, limit: int = 200) -> str:
+    return message if len(message) <= limit else message[:limit] + "..."

@@ -1,0 +1,71 @@
+"""status@1 (progress of a planning run) and error@1 (a rejected input)."""
+from __future__ import annotations
+
+import json
+import re
+from typing import Any, Dict, Optional
+
+from ._common import omit_none
+from .errors import DecodeError
+from .messages import ErrorReport, Status
+from .schemas import RAW_LIMIT
+
+STATUS = "status"
+ERROR = "error"
+VERSION = 1
+
+
+def encode_status(s: Status) -> Dict[str, Any]:
+    doc = omit_none({"schema": f"{STATUS}@{VERSION}", "run_id": s.run_id, "state": s.state,
+                     "generation": int(s.generation), "evaluations": int(s.evaluations),
+                     "front_size": int(s.front_size), "hypervolume": s.hypervolume,
+                     "eta_s": s.eta_s})
+    if s.node:
+        doc["node"] = s.node
+    return doc
+
+
+def build_status(d: Dict[str, Any]) -> Status:
+    return Status(run_id=d["run_id"], state=d["state"], generation=int(d["generation"]),
+                  evaluations=int(d["evaluations"]), front_size=int(d["front_size"]),
+                  hypervolume=d.get("hypervolume"), eta_s=d.get("eta_s"), node=d.get("node", ""))
+
+
+def encode_error(e: ErrorReport) -> Dict[str, Any]:
+    doc = {"schema": f"{ERROR}@{VERSION}", "source_schema": e.source_schema, "topic": e.topic,
+           "path": e.path, "reason": e.reason, "raw": e.raw, "raw_truncated": e.raw_truncated}
+    if e.node:
+        doc["node"] = e.node
+    return doc
+
+
+def build_error(d: Dict[str, Any]) -> ErrorReport:
+    return ErrorReport(topic=d["topic"], path=d["path"], reason=d["reason"], raw=d["raw"],
+                       source_schema=d.get("source_schema"),
+                       raw_truncated=d.get("raw_truncated", False), node=d.get("node", ""))
+
+
+_SCHEMA_FIELD = re.compile(r'"schema"\s*:\s*("(?:[^"\\]|\\.){0,128}")')
+
+
+def report(exc: DecodeError, topic: str, raw, node: str = "") -> ErrorReport:
+    """The error@1 record for a DecodeError raised on ``raw`` received on ``topic``.
+
+    ``raw`` (str or bytes) is kept up to :data:`RAW_LIMIT` characters. The
+    offending schema is the exception's, else whatever ``"schema": "..."``
+    the text holds (it may be unparseable JSON).
+    """
+    if isinstance(raw, (bytes, bytearray, memoryview)):
+        raw = bytes(raw).decode("utf-8", errors="replace")
+    raw = str(raw)
+    schema: Optional[str] = exc.schema
+    if schema is None:
+        m = _SCHEMA_FIELD.search(raw[:65536])
+        if m:
+            try:
+                schema = json.loads(m.group(1))
+            except ValueError:
+                schema = None
+    return ErrorReport(topic=topic[:256], path=exc.path[:1024], reason=exc.reason[:2048],
+                       raw=raw[:RAW_LIMIT], source_schema=None if schema is None else schema[:128],
+                       raw_truncated=len(raw) > RAW_LIMIT, node=node[:128])
