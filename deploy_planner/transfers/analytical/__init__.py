@@ -49,6 +49,8 @@ LAWS: Dict[str, Law] = {
     for law in (
         Law("edelbaum_a_i", "2.2.2", ("a", "i"), ("e", "raan"), "circular",
             edelbaum.edelbaum_ai_transfer, edelbaum.edelbaum_ai_state, edelbaum.edelbaum_ai_yaw),
+        Law("edelbaum_a_i_alim", "2.2.2", ("a", "i"), ("e", "raan"), "circular, a <= a_lim",
+            edelbaum.edelbaum_ai_lim_transfer, edelbaum.edelbaum_ai_lim_state, edelbaum.edelbaum_ai_yaw),
         Law("edelbaum_a_raan", "2.2.3", ("a", "raan"), ("e", "i"), "circular",
             edelbaum.edelbaum_araan_transfer, edelbaum.edelbaum_araan_state, edelbaum.edelbaum_araan_yaw),
         Law("max_rate_a", "2.2.1", ("a",), ("i", "raan"), "elliptic (e drifts, see docs)",
@@ -59,6 +61,8 @@ LAWS: Dict[str, Law] = {
             eccentricity.ecc_transfer, eccentricity.ecc_at, eccentricity.pollard_e_angles),
         Law("burt_e", "2.3.2", ("e",), ("a", "i", "raan", "argp"), "elliptic",
             eccentricity.ecc_transfer, eccentricity.ecc_at, eccentricity.burt_e_angles),
+        Law("pollard_e_i", "2.3.3", ("e", "i"), ("a", "raan", "argp (for argp = 0, pi)"), "elliptic",
+            eccentricity.pollard_ei_transfer, eccentricity.pollard_ei_state, eccentricity.pollard_ei_angles),
         Law("inclination", "2.4", ("i",), ("a", "e", "raan"), "circular",
             plane.inc_transfer, plane.inc_at, plane.inc_yaw),
         Law("raan", "2.5", ("raan",), ("a", "e", "i"), "circular",

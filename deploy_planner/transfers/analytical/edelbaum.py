@@ -123,3 +123,66 @@ def edelbaum_araan_state(mu, a0, af, i, raan0, raan_f, eps, t):
 def edelbaum_araan_yaw(beta_t, u):
     """Instantaneous yaw [rad] of the a + raan law at argument of latitude u [rad] (sign of sin u)."""
     return beta_t if math.sin(u) >= 0.0 else -beta_t
+
+
+# ------------------------------------------------- a + i with a <= a_lim (Kechichian, eqs. 2.32-2.42)
+
+@njit(cache=True, nogil=True)
+def edelbaum_ai_lim_transfer(mu, a0, af, i0, i_f, a_lim, eps):
+    """Edelbaum a + i transfer constrained to a <= a_lim: (delta-v, ToF, t1, t2) [km/s, s, s, s].
+
+    Unconstrained - constrained - unconstrained arcs (seed 003 eqs. 2.35-2.37, corrected: in 2.35
+    "i_f" is the change i_f - i0). With v_lim = sqrt(mu/a_lim) and beta0 = arcsin(v_lim/v0):
+        t1 = v0 cos(beta0)/eps, arc 1 ends at v = v_lim, beta = pi/2, having turned the plane
+            by (2/pi)(pi/2 - beta0);
+        [t1, t2] beta = pi/2 at v = v_lim, di/dt = 2 eps/(pi v_lim);
+        [t2, tf] tan(beta) = -v_lim/(eps (t - t2)), beta in (pi/2, pi), tf - t2 = sqrt(vf^2 - v_lim^2)/eps,
+            plane turn (2/pi) arctan(sqrt(vf^2 - v_lim^2)/v_lim).
+    If the unconstrained transfer never goes above a_lim, returns the unconstrained result with
+    t1 = t2 = time of its minimum speed (or ToF if monotonic). ToF = -1 if the plane change
+    cannot be completed (a_lim below a0 or af).
+    """
+    v0 = math.sqrt(mu / a0)
+    vf = math.sqrt(mu / af)
+    vl = math.sqrt(mu / a_lim)
+    di = abs(i_f - i0)
+    dv = edelbaum_dv(v0, vf, di)
+    b0 = edelbaum_beta0(v0, vf, di)
+    vmin = v0 * math.sin(b0) if v0 * math.cos(b0) < dv else vf  # speed at beta = pi/2 if reached
+    if vl > min(v0, vf):
+        return -1.0, -1.0, -1.0, -1.0
+    if vmin >= vl:
+        tm = min(v0 * math.cos(b0), dv) / eps
+        return dv, dv / eps, tm, tm
+    b0 = math.asin(vl / v0)
+    t1 = v0 * math.cos(b0) / eps
+    w = math.sqrt((vf - vl) * (vf + vl))
+    rest = di - 2.0 / math.pi * (0.5 * math.pi - b0) - 2.0 / math.pi * math.atan(w / vl)
+    t2 = t1 + 0.5 * math.pi * vl / eps * rest
+    tf = t2 + w / eps
+    return eps * tf, tf, t1, t2
+
+
+@njit(cache=True, nogil=True)
+def edelbaum_ai_lim_state(mu, a0, af, i0, i_f, a_lim, eps, t):
+    """(a(t) [km], i(t) [rad], beta(t) [rad]) of the constrained transfer (eqs. 2.38-2.41, corrected:
+    2.38 and 2.41 give tan(beta), 2.40 is i1 = i0 + (2/pi)(pi/2 - beta0)). beta carries sgn(i_f - i0)."""
+    dv, tf, t1, t2 = edelbaum_ai_lim_transfer(mu, a0, af, i0, i_f, a_lim, eps)
+    if t1 == t2:  # constraint inactive
+        return edelbaum_ai_state(mu, a0, af, i0, i_f, eps, t)
+    s = 1.0 if i_f >= i0 else -1.0
+    v0 = math.sqrt(mu / a0)
+    vl = math.sqrt(mu / a_lim)
+    b0 = math.asin(vl / v0)
+    tt = min(max(t, 0.0), tf)
+    if tt <= t1:
+        vc = v0 * math.cos(b0) - eps * tt
+        b = math.atan2(vl, vc)
+        return mu / (vl * vl + vc * vc), i0 + s * 2.0 / math.pi * (b - b0), s * b
+    i1 = i0 + s * 2.0 / math.pi * (0.5 * math.pi - b0)
+    if tt <= t2:
+        return a_lim, i1 + s * 2.0 * eps / (math.pi * vl) * (tt - t1), s * 0.5 * math.pi
+    x = eps * (tt - t2)
+    i2 = i1 + s * 2.0 * eps / (math.pi * vl) * (t2 - t1)
+    b = math.atan2(vl, -x)
+    return mu / (vl * vl + x * x), i2 + s * 2.0 / math.pi * math.atan(x / vl), s * b

@@ -351,3 +351,39 @@ def strategy3(mu, radius, j2, a0, af, i0, i_f, raan0, raan_f, eps, tof):
     psi2 = math.asin(min(0.5 * math.pi * abs(i_f - i0) * math.sqrt(mu / af) / (eps * t2), 1.0))
     dv2 = inc_phase(mu, radius, j2, af, i0, i_f, eps, psi2)[1]
     return OK, psi1, psi2, t1, t2, dva + dv2, dva, dv2, k
+
+
+# --------------------------------------------------------------------------- time histories
+
+@njit(cache=True, nogil=True)
+def strategy1_state(mu, radius, j2, a0, af, i0, i_f, raan0, eps, psi, tof1, t):
+    """(a, i, raan) [km, rad, rad] at t [s] of strategy 1 (coast tof1, then the arc phase)."""
+    rd = raan_rate_circular(mu, radius, j2, a0, i0)
+    if t <= tof1:
+        return a0, i0, raan0 + rd * t
+    return arc_state(mu, radius, j2, a0, af, i0, i_f, raan0 + rd * tof1, eps, psi, t - tof1)
+
+
+@njit(cache=True, nogil=True)
+def strategy2_state(mu, radius, j2, a0, af, i0, i_f, raan0, eps, psi1, psi2, tof1, t):
+    """(a, i, raan) [km, rad, rad] at t [s] of strategy 2 (arc phase tof1, then the raan phase)."""
+    if t <= tof1:
+        return arc_state(mu, radius, j2, a0, af, i0, i_f, raan0, eps, psi1, t)
+    raan1 = raan0 + arc_raan_change(mu, radius, j2, a0, af, i0, i_f, eps, psi1, af, i_f)
+    return af, i_f, raan1 + raan_phase_rate(mu, radius, j2, af, i_f, eps, psi2) * (t - tof1)
+
+
+@njit(cache=True, nogil=True)
+def strategy3_state(mu, radius, j2, a0, af, i0, i_f, raan0, eps, psi1, psi2, tof1, t):
+    """(a, i, raan) [km, rad, rad] at t [s] of strategy 3 (a-only arcs tof1, then the i phase).
+
+    In the inclination phase i changes linearly, di/dt = +/-(2/pi) eps sqrt(af/mu) sin(psi2), and
+    raan follows the J2 integral of inc_phase up to the current i.
+    """
+    if t <= tof1:
+        return arc_state(mu, radius, j2, a0, af, i0, i0, raan0, eps, psi1, t)
+    raan1 = raan0 + arc_raan_change(mu, radius, j2, a0, af, i0, i0, eps, psi1, af, i0)
+    tof2 = inc_phase(mu, radius, j2, af, i0, i_f, eps, psi2)[0]
+    s = 1.0 if i_f >= i0 else -1.0
+    i = i0 + s * 2.0 / math.pi * eps * math.sqrt(af / mu) * math.sin(psi2) * min(t - tof1, tof2)
+    return af, i, raan1 + inc_phase(mu, radius, j2, af, i0, i, eps, psi2)[2]

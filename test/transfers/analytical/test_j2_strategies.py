@@ -119,7 +119,6 @@ def run(rhs, y0, t0, t1):
 def test_strategy1_closed_forms_against_integrated_averaged_dynamics():
     mu, r, j2, a0, af, i0, i_f, o0, of, eps, tof = EX
     st, psi, beta, t1, t2, dv, k = js.strategy1(*EX)
-    y = run(averaged_rhs(eps, psi, beta), [a0, i0, o0], 0.0, t1)  # coast: thrust off
     y = [a0, i0, o0 + secular_rates(MU, R, J2, a0, 0.0, i0)[0] * t1]
     yf = run(averaged_rhs(eps, psi, beta), y, t1, tof)
     assert yf[0] == pytest.approx(af, rel=1e-9)
@@ -192,3 +191,35 @@ def test_strategy1_zero_inclination_change_matches_integration():
     yf = run(averaged_rhs(args[9], psi, 0.0), y, t1, args[-1])
     assert yf[2] == pytest.approx(args[8] + 2 * math.pi * k, abs=1e-7)
     assert dv == pytest.approx(math.sqrt(MU / args[3]) - math.sqrt(MU / args[4]), rel=1e-13)
+
+
+@pytest.mark.parametrize("frac", [0.2, 0.5, 0.8, 0.95])
+def test_strategy_histories_against_integrated_averaged_dynamics(frac):
+    mu, r, j2, a0, af, i0, i_f, o0, of, eps, tof = EX
+    t = frac * tof
+    # strategy 1
+    st, psi, beta, t1, t2, dv, k = js.strategy1(*EX)
+    if t <= t1:
+        y = [a0, i0, o0 + secular_rates(MU, R, J2, a0, 0.0, i0)[0] * t]
+    else:
+        y0 = [a0, i0, o0 + secular_rates(MU, R, J2, a0, 0.0, i0)[0] * t1]
+        y = run(averaged_rhs(eps, psi, beta), y0, t1, t)
+    h = js.strategy1_state(MU, R, J2, a0, af, i0, i_f, o0, eps, psi, t1, t)
+    assert h[0] == pytest.approx(y[0], rel=1e-9) and h[1] == pytest.approx(y[1], abs=1e-9)
+    assert h[2] == pytest.approx(y[2], abs=1e-7)
+    # strategy 2 (at ToF1 = 490 d so that the raan phase does something)
+    st, psi1, beta1, psi2, t1, t2, dv, dv1, dv2, k = js.strategy2_given_tof1(*EX, 490 * DAY)
+    y = run(averaged_rhs(eps, psi1, beta1), [a0, i0, o0], 0.0, min(t, t1))
+    if t > t1:
+        y = run(averaged_rhs(eps, psi2, 0.0, raan_thrust=True), y, t1, t)
+    h = js.strategy2_state(MU, R, J2, a0, af, i0, i_f, o0, eps, psi1, psi2, t1, t)
+    assert h[0] == pytest.approx(y[0], rel=1e-9) and h[1] == pytest.approx(y[1], abs=1e-9)
+    assert h[2] == pytest.approx(y[2], abs=1e-7)
+    # strategy 3
+    st, psi1, psi2, t1, t2, dv, dv1, dv2, k = js.strategy3(*EX)
+    y = run(averaged_rhs(eps, psi1, 0.0), [a0, i0, o0], 0.0, min(t, t1))
+    if t > t1:
+        y = run(averaged_rhs(eps, psi2, math.pi / 2), y, t1, t)
+    h = js.strategy3_state(MU, R, J2, a0, af, i0, i_f, o0, eps, psi1, psi2, t1, t)
+    assert h[0] == pytest.approx(y[0], rel=1e-9) and h[1] == pytest.approx(y[1], abs=1e-9)
+    assert h[2] == pytest.approx(y[2], abs=1e-7)

@@ -152,3 +152,26 @@ def test_plane_laws_against_orbit_average(inc, increase):
     assert abs(avg_i[3]) < 1e-6 * plane.inc_rate(MU, kep[0], EPS)
     assert avg_o[3] == pytest.approx(s * plane.raan_rate(MU, kep[0], inc, EPS), rel=1e-6)
     assert abs(avg_o[2]) < 1e-6 * plane.raan_rate(MU, kep[0], inc, EPS)
+
+
+@pytest.mark.parametrize("e,argp,beta,increase", [(0.3, 0.0, 0.4, True), (0.5, math.pi, -0.3, False),
+                                                  (0.2, 0.7, 0.5, True)])
+def test_pollard_e_i_rates_against_orbit_average(e, argp, beta, increase):
+    """Eqs. 2.73 and 2.75, including the factor eps in dargp/dt that eq. 2.73 lacks."""
+    kep = np.array([15000.0, e, 1.0, 0.3, argp, 0.0])
+
+    def law(k):
+        return rtn(EPS, *ecc.pollard_ei_angles(k[5], ref.E_from_nu(k[5], k[1]), beta, increase))
+
+    avg = ref.orbit_average(kep, MU, law, breaks_E=(math.pi / 2, 3 * math.pi / 2))
+    de, di, dw = ecc.pollard_ei_rates(MU, kep[0], e, kep[2], argp, EPS, beta, increase)
+    assert avg[1] == pytest.approx(de, rel=RTOL)
+    assert avg[2] == pytest.approx(di, rel=RTOL)
+    assert avg[4] == pytest.approx(dw, rel=RTOL, abs=1e-20)
+    assert abs(avg[0]) < 1e-7 * abs(de) * kep[0]
+    # raan is held only on the law's domain sin(argp) = 0; elsewhere it drifts (the seed's
+    # "Delta Omega_2pi = 0" after eq. 2.82 assumes argp = 0 or pi)
+    if math.sin(argp) ** 2 < 1e-20:
+        assert abs(avg[3]) < 1e-7 * abs(di)
+    else:
+        assert abs(avg[3]) > 0.1 * abs(di)

@@ -224,3 +224,69 @@ def test_argp_delta_v(law_id):
     assert dv == pytest.approx(expect, rel=1e-13)
     assert per.argp_at(MU, a, e, 1.0, 1.0 + dw, EPS, law_id, tof) == pytest.approx(1.0 + dw, abs=1e-13)
     assert per.argp_transfer(MU, a, e, 1.0, 1.0, EPS, law_id)[0] == 0.0
+
+
+@pytest.mark.parametrize("e0,ef,di", [(0.1, 0.5, 0.1), (0.6, 0.2, -0.05), (0.3, 0.4, 0.0)])
+@pytest.mark.parametrize("argp", [0.0, math.pi])
+def test_pollard_e_i_history_and_printed_eq_2_79(e0, ef, di, argp):
+    a, i0 = 15000.0, 0.5
+    i_f = i0 + di
+    dv, tof, beta = ecc.pollard_ei_transfer(MU, a, e0, ef, i0, i_f, argp, EPS)
+    assert dv == pytest.approx(EPS * tof, rel=1e-14)
+    inc = ef > e0
+    ts, y = integrate(lambda t, y: list(ecc.pollard_ei_rates(MU, a, y[0], y[1], argp, EPS, beta, inc)[:2]), [e0, i0], tof)
+    for t, e, i in zip(ts, y[0], y[1]):
+        et, it = ecc.pollard_ei_state(MU, a, e0, ef, i0, i_f, argp, EPS, t)
+        assert et == pytest.approx(e, abs=1e-10) and it == pytest.approx(i, abs=1e-10)
+    assert y[0][-1] == pytest.approx(ef, abs=1e-10) and y[1][-1] == pytest.approx(i_f, abs=1e-10)
+    if di == 0.0:
+        assert beta == 0.0 and dv == pytest.approx(ecc.ecc_transfer(MU, a, e0, ef, EPS, ecc.POLLARD)[0], rel=1e-14)
+
+    # eq. 2.79 as printed ends in "+ sin(...)"; with "- sin(...)" (i.e. - e(t)) it is the same curve
+    def eq_2_79(t, last_sign):
+        s = 1.0 if inc else -1.0
+        A = math.asin(e0) / 2
+        arg = math.asin(e0) + s * 1.5 * math.cos(beta) * EPS * math.sqrt(a / MU) * t
+        X = arg / 2
+        g = (math.cos(X) - math.sin(X)) / (math.cos(X) + math.sin(X))
+        br = 2 * math.log((math.cos(A) - math.sin(A)) / (math.cos(A) + math.sin(A))) + e0 - 2 * math.log(g) + last_sign * math.sin(arg)
+        return i0 + s * 4 * math.cos(argp) * math.tan(beta) / (3 * math.pi) * br
+
+    for t in ts:
+        assert eq_2_79(t, -1.0) == pytest.approx(ecc.pollard_ei_state(MU, a, e0, ef, i0, i_f, argp, EPS, t)[1], abs=1e-12)
+    if di != 0.0:
+        assert abs(eq_2_79(0.0, +1.0) - i0) > 1e-3  # the printed sign does not even start at i0
+
+
+@pytest.mark.parametrize("a_lim", [15000.0, 20000.0, 30000.0])
+def test_edelbaum_constrained_history_against_integration(a_lim):
+    a0, af, i0, i_f = 7000.0, 12000.0, 0.3, 0.3 + math.radians(60.0)
+    dv, tof, t1, t2 = ed.edelbaum_ai_lim_transfer(MU, a0, af, i0, i_f, a_lim, EPS)
+    dv_free = ed.edelbaum_ai_transfer(MU, a0, af, i0, i_f, EPS)[0]
+    assert dv >= dv_free * (1 - 1e-14)
+    assert t1 <= t2 <= tof
+
+    def rhs(t, y):
+        b = ed.edelbaum_ai_lim_state(MU, a0, af, i0, i_f, a_lim, EPS, t)[2]
+        return [-EPS * math.cos(b), 2 * EPS * math.sin(b) / (math.pi * y[0])]
+
+    ts = np.unique(np.concatenate((np.linspace(0, tof, 9), [t1, t2])))
+    sol = solve_ivp(rhs, (0.0, tof), [math.sqrt(MU / a0), i0], method="DOP853", rtol=1e-11, atol=1e-13, t_eval=ts)
+    for t, v, i in zip(ts, sol.y[0], sol.y[1]):
+        a_t, i_t, _ = ed.edelbaum_ai_lim_state(MU, a0, af, i0, i_f, a_lim, EPS, t)
+        assert math.sqrt(MU / a_t) == pytest.approx(v, rel=1e-8)
+        assert i_t == pytest.approx(i, abs=1e-8)
+        assert a_t <= a_lim * (1 + 1e-12)
+    assert sol.y[0][-1] == pytest.approx(math.sqrt(MU / af), rel=1e-8)
+    assert sol.y[1][-1] == pytest.approx(i_f, abs=1e-8)
+
+
+def test_edelbaum_constrained_is_continuous_at_the_touching_limit():
+    a0, af, i0, i_f = 7000.0, 12000.0, 0.3, 0.3 + math.radians(60.0)
+    v0, vf = math.sqrt(MU / a0), math.sqrt(MU / af)
+    b0 = ed.edelbaum_beta0(v0, vf, i_f - i0)
+    a_touch = MU / (v0 * math.sin(b0)) ** 2  # apex of the free transfer
+    free = ed.edelbaum_ai_transfer(MU, a0, af, i0, i_f, EPS)[0]
+    assert ed.edelbaum_ai_lim_transfer(MU, a0, af, i0, i_f, a_touch * 1.001, EPS)[0] == free
+    near = ed.edelbaum_ai_lim_transfer(MU, a0, af, i0, i_f, a_touch * 0.999999, EPS)[0]
+    assert near == pytest.approx(free, rel=1e-6)
