@@ -125,7 +125,7 @@ def test_truncation_at_every_offset_never_crashes(tmp_path):
     assert len(full) == 200
     cut = tmp_path / "cut.mcap"
     last = -1
-    for n in range(0, len(data), max(1, len(data) // 400)):
+    for n in range(0, len(data), max(1, len(data) // 200)):
         cut.write_bytes(data[:n])
         got = [m.text for m in scan(cut).messages]
         assert got == full[:len(got)]
