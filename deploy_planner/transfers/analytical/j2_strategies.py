@@ -277,7 +277,8 @@ def strategy2(mu, radius, j2, a0, af, i0, i_f, raan0, raan_f, eps, tof):
 
     Scan of tof1 over the feasible range (_NGRID cells) and golden-section refinement around
     the best cell (the delta-v has a kink at psi2 = 0, where the minimum usually sits).
-    Returns the tuple of strategy2_given_tof1.
+    Arguments as strategy1 (mu [km^3/s^2], radius [km], a [km], angles [rad], eps [km/s^2],
+    tof [s]); returns the tuple of strategy2_given_tof1 (angles [rad], times [s], delta-v [km/s]).
     """
     z = (0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     if not _check(mu, a0, af, i0, i_f, eps, tof):
