@@ -28,10 +28,13 @@ from ...astro.elements import mean_motion, mee_to_cart, true_to_mean, wrap_2pi
 from ...astro.sun import sun_direction
 from ..leg import NOT_CONVERGED, OK, PROPELLANT_EXHAUSTED, THRUST_LIMIT
 from ._arc import arc_integrate, arc_setup
+from ._j2 import raan_gap, raan_rate_mee, rotate_raan_mee
 
 N_REC = 19
 ETA_RTOL = 1e-4  # default |peak - T| / T accepted by the eta solve [-]
 ETA_MAX_ITER = 40
+RAAN_TOL = 1e-4  # default RAAN gap [rad] (0.0057 deg) at which a J2-drifting target counts as reached
+N_J2_OUT = 4  # j2_out: vehicle RAAN drift, far-orbit RAAN drift, final RAAN gap [rad], correction arcs
 
 
 @njit(cache=True, nogil=True)
@@ -97,8 +100,19 @@ def _candidate(mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp
 
 
 @njit(cache=True, nogil=True)
+def _drift_both(mu, j2_radius, j2, cur, far, d_veh, d_far, j2_out):
+    """Rotate cur by d_veh and far by d_far [rad] (RAAN), accumulate them and the gap in j2_out."""
+    rotate_raan_mee(cur, d_veh)
+    rotate_raan_mee(far, d_far)
+    j2_out[0] += d_veh
+    j2_out[1] += d_far
+    j2_out[2] = raan_gap(cur, far)
+
+
+@njit(cache=True, nogil=True)
 def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_nodes,
-                     use_eclipse, radius, backward, max_arcs, eta_rtol, arcs):
+                     use_eclipse, radius, backward, max_arcs, eta_rtol, arcs,
+                     use_j2, j2, j2_radius, raan_tol, free_raan, j2_out, mee_end):
     """Multi-revolution shape-based transfer.
 
     Forward: mee_start the departure MEE (6,) (L = departure point), mass the
@@ -108,6 +122,22 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     free (eclipse point). thrust available [N]; jd0 epoch of mee_start [JD];
     radius of the shadowing body [km]; eta_rtol the accepted |peak - T| / T [-];
     arcs (max_arcs, N_REC) output records.
+
+    J2 (seed 000 section 4.1.3), active when use_j2: after each arc and its coast
+    the current orbit's RAAN advances by its secular drift (trapezoid of the rates
+    of the arc's two orbits over the arc, the rate of the reached orbit over the
+    coast) and mee_far's by its own rate (both with the signed time, so backward
+    runs drift back in time; mee_far is then given at the epoch jd0 too). The
+    transfer ends after an eta = 1 arc whose post-drift RAAN gap to mee_far is
+    within raan_tol [rad]; otherwise further eta = 1 arcs follow ("correction
+    arcs"). free_raan: the far orbit's RAAN is set to the vehicle's before each
+    arc, so the transfer never changes the RAAN by thrust and the vehicle's RAAN
+    moves by J2 alone (seed 000 section 4.2, "Omega_d free"). j2 [-] and j2_radius
+    [km] the J2 coefficient and reference radius. j2_out (N_J2_OUT,) output:
+    vehicle RAAN drift [rad], far-orbit RAAN drift [rad], final RAAN gap
+    (far minus vehicle) [rad], number of correction arcs; zeros without J2.
+    mee_end (6,) output: the vehicle's orbit and point where the transfer ends
+    (forward: arrival, backward: departure), J2-corrected; written on success.
     Returns (status, n_arcs, mass_far [kg], duration [s], thrust_time [s], eta_fallbacks,
     arc_evaluations).
     """
@@ -125,10 +155,15 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     n_eval = 0
     # aim at the middle of the accepted band [T (1 - eta_rtol), T]
     target = thrust * (1.0 - 0.5 * eta_rtol)
+    far = mee_far.copy()
+    j2_out[:] = 0.0
+    d_veh = 0.0
     for k in range(max_arcs):
+        if use_j2 and free_raan:
+            rotate_raan_mee(far, -raan_gap(cur, far))
         sun = sun_direction(jd0 + t / DAY)
         # first guess: the previous steps extrapolated geometrically
-        if step1 <= 0.0:
+        if step1 <= 0.0 or gap <= 0.0:  # (gap 0: a J2 correction arc)
             eta = 1.0
         elif step2 <= 0.0:
             eta = min(1.0, step1 / gap)
@@ -142,7 +177,7 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         done = False
         found = False
         for it in range(ETA_MAX_ITER):
-            st, tof, m0, m1, peak, nxt = _candidate(mu, cur, mee_far, eta, sun, radius, use_eclipse,
+            st, tof, m0, m1, peak, nxt = _candidate(mu, cur, far, eta, sun, radius, use_eclipse,
                                                     end_l, backward, isp, m, w, mee_k)
             n_eval += 1
             g = peak - target if st == OK else np.inf
@@ -211,9 +246,37 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         else:
             t += b_tof + dt_c
             m = b_m1
+        if use_j2:
+            dt_arc = -b_tof if backward else b_tof
+            dt_coast = -dt_c if backward else dt_c
+            rate_k = raan_rate_mee(mu, j2_radius, j2, best)
+            d_veh = 0.5 * (raan_rate_mee(mu, j2_radius, j2, cur) + rate_k) * dt_arc + rate_k * dt_coast
+            d_far = raan_rate_mee(mu, j2_radius, j2, far) * (dt_arc + dt_coast)
         cur[:] = best
         cur[5] = b_nxt
+        if use_j2:
+            _drift_both(mu, j2_radius, j2, cur, far, d_veh, d_far, j2_out)
+            if done and not free_raan and abs(j2_out[2]) > raan_tol:
+                done = False  # the target moved on: one more eta = 1 arc
+                j2_out[3] += 1.0
+                if math.isnan(end_l):  # coast through the eclipse of the reached orbit first
+                    l_in, l_out, has = shadow_points(cur, sun, radius, use_eclipse, cur[5])
+                    if has:
+                        if backward:
+                            dt_c = coast_time(mu, cur, l_in, cur[5])
+                            cur[5] = l_in
+                        else:
+                            dt_c = coast_time(mu, cur, cur[5], l_out)
+                            cur[5] = l_out
+                        rec[14] = dt_c
+                        dt_coast = -dt_c if backward else dt_c
+                        t += dt_coast
+                        _drift_both(mu, j2_radius, j2, cur, far,
+                                    raan_rate_mee(mu, j2_radius, j2, cur) * dt_coast,
+                                    raan_rate_mee(mu, j2_radius, j2, far) * dt_coast, j2_out)
         if done:
+            mee_end[:] = cur
+            mee_end[5] = best[5] + d_veh  # the transfer ends where the last arc does
             return OK, k + 1, m, t, t_thrust, fallbacks, n_eval
         if not backward and m <= 0.0:
             return PROPELLANT_EXHAUSTED, k + 1, m, t, t_thrust, fallbacks, n_eval
