@@ -34,7 +34,7 @@ class ModelError(ValueError):
 def _finite(name: str, value) -> float:
     try:
         x = float(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ModelError(name, f"must be a number, got {value!r}") from None
     if not math.isfinite(x):
         raise ModelError(name, f"must be finite, got {value!r}")
@@ -146,7 +146,8 @@ class Vehicle:
 
     dry_mass [kg] excludes payloads and propellant; propellant [kg] is the
     loaded propellant; isp [s]; thrust [N] per thruster and n_thrusters;
-    propulsion: "impulsive" or "low_thrust".
+    propulsion: "impulsive" or "low_thrust"; payload_capacity [kg]: the most
+    payload the vehicle can carry (None: not stated).
     """
 
     dry_mass: float
@@ -155,6 +156,7 @@ class Vehicle:
     thrust: float = 0.0
     n_thrusters: int = 1
     propulsion: str = "impulsive"
+    payload_capacity: Optional[float] = None
 
     def __post_init__(self):
         object.__setattr__(self, "dry_mass", _positive("dry_mass", self.dry_mass))
@@ -167,6 +169,9 @@ class Vehicle:
             raise ModelError("propulsion", f"must be one of {PROPULSION_KINDS}, got {self.propulsion!r}")
         if self.propulsion == "low_thrust" and self.thrust <= 0.0:
             raise ModelError("thrust", "a low-thrust vehicle needs a positive thrust")
+        if self.payload_capacity is not None:
+            object.__setattr__(self, "payload_capacity",
+                               _positive("payload_capacity", self.payload_capacity))
 
     @property
     def total_thrust(self) -> float:
@@ -209,6 +214,10 @@ class Manifest:
         if not self.satellites:
             raise ModelError("satellites", "at least one satellite is needed")
         seen = set()
+        cap = self.vehicle.payload_capacity
+        if cap is not None and self.payload_mass > cap:
+            raise ModelError("vehicle.payload_capacity",
+                             f"payload {self.payload_mass:g} kg exceeds the capacity {cap:g} kg")
         for k, sat in enumerate(self.satellites):
             if sat.id in seen:
                 raise ModelError(f"satellites[{k}].id", f"duplicate id {sat.id!r}")

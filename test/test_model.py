@@ -88,3 +88,18 @@ def test_constraints_checks():
 def test_adapter_sizing_eq_5_1():
     assert adapter_sized_dry_mass(0.0) == pytest.approx(50.252)
     assert adapter_sized_dry_mass(1000.0) == pytest.approx(0.0755 * 1000 + 50.252 + 1000)
+
+
+def test_payload_capacity_is_checked():
+    v = Vehicle(50.0, 20.0, 3500.0, 0.5, 1, "low_thrust", payload_capacity=8.0)
+    with pytest.raises(ModelError) as exc:
+        manifest(vehicle=v)
+    assert exc.value.field == "vehicle.payload_capacity"
+    assert manifest(vehicle=Vehicle(50.0, 20.0, 3500.0, 0.5, 1, "low_thrust",
+                                    payload_capacity=10.0)).payload_mass == 10.0
+
+
+def test_overflowing_numbers_are_model_errors():
+    with pytest.raises(ModelError) as exc:
+        Orbit(10 ** 400)
+    assert exc.value.field == "a"
