@@ -1,0 +1,213 @@
+"""Route model: brute force over all orders against an independent leg-by-leg evaluation,
+block-wise evaluation, leg-type choice, slots, LTAN targets, constraints, consistency."""
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from deploy_planner.astro.constants import DAY, DEG
+from deploy_planner.model import Constraints, Manifest, Orbit, Satellite, Vehicle
+from deploy_planner.routing import legs as L
+from deploy_planner.routing.consistency import assert_consistent, check_plan
+from deploy_planner.routing.problem import DeploymentProblem, build_plans, raw_records
+from deploy_planner.routing.route import REC, RouteModel
+from deploy_planner.transfers import impulsive
+
+EPOCH = "2025-01-01T00:00:00Z"
+
+
+def leo_manifest(n=4, propulsion="impulsive", disposal=False, raans=(10.0, 40.0, 300.0, 200.0, 90.0)):
+    sats = [Satellite(id=f"s{k}", mass=5.0 + 3 * k,
+                      orbit=Orbit(a=1.06 + 0.01 * k, e=0.0, i=66.0, raan=raans[k]))
+            for k in range(n)]
+    v = (Vehicle(dry_mass=50.0, propellant=400.0, isp=320.0) if propulsion == "impulsive"
+         else Vehicle(dry_mass=50.0, propellant=40.0, isp=3500.0, thrust=0.5, propulsion="low_thrust"))
+    return Manifest(id="t", vehicle=v, start_orbit=Orbit(a=1.05, e=0.0, i=66.0, raan=0.0),
+                    start_epoch=EPOCH, satellites=sats,
+                    disposal_orbit=Orbit(a=1.04, e=0.0, i=66.0, raan=5.0) if disposal else None)
+
+
+FIXED = {"a_d": [1.2, 1.2], "i_d": [66.0, 66.0], "tof1": [0.45, 0.45], "tof2": [0.55, 0.55]}
+
+
+def constraints(legs=FIXED, **kw):
+    return Constraints(optimiser={"leg_variables": legs, **kw.pop("opt", {})}, **kw)
+
+
+def reference_route(manifest, order, a_d, i_d, tof1, tof2):
+    """Independent evaluation through the LegBatch API (transfers.impulsive.j2_drift), leg by leg."""
+    body = manifest.central_body
+    jd0 = manifest.start_jd
+    kep = manifest.start_orbit.to_kep(body)
+    m, t, prop = manifest.initial_mass, 0.0, 0.0
+    for j in order:
+        sat = manifest.satellites[j]
+        k2 = sat.orbit.to_kep(body)
+        t1 = tof1 * max(L.period(body.mu, kep[0]), L.period(body.mu, a_d))
+        t2 = tof2 * max(L.period(body.mu, a_d), L.period(body.mu, k2[0]))
+        lb = impulsive.j2_drift(body, kep, k2, t, a_d, i_d, t1, t2, m, manifest.vehicle.isp, jd0 + t / DAY)
+        assert lb.feasible.all()
+        prop += lb.propellant[0]
+        t += lb.duration[0]
+        m = lb.mass_after[0] - sat.mass
+        kep = lb.arrival_kep[0]
+    return prop, t / DAY, m
+
+
+def test_brute_force_all_orders_matches_leg_by_leg_reference():
+    man = leo_manifest(4)
+    model = RouteModel(man, constraints())
+    assert model.k == 0
+    orders = np.array(list(itertools.permutations(range(4))))
+    S, _ = model.advance(model.initial_state(), orders, np.zeros((24, 0)))
+    T = model.totals(S)
+    for row, order in enumerate(orders):
+        p, d, m = reference_route(man, order, 1.2 * 6378.137, 66.0 * DEG, 0.45, 0.55)
+        assert T[row, 0] == pytest.approx(p, rel=1e-10)
+        assert T[row, 1] == pytest.approx(d, rel=1e-10)
+        assert S[row, model.layout.MASS] == pytest.approx(m, rel=1e-12)
+    # orders matter: the 24 totals are not all alike
+    assert np.ptp(T[:, 0]) > 1.0 and np.ptp(T[:, 1]) > 1.0
+    assert_consistent(build_plans(model, orders, np.zeros((24, 0))), man)
+
+
+def test_blockwise_equals_whole_route_with_free_variables():
+    man = leo_manifest(5)
+    legs = {"a_d": [1.08, 1.3], "i_d": [66.0, 66.0], "tof1": [0.45, 0.7], "tof2": [0.45, 0.7]}
+    prob = DeploymentProblem.from_manifest(man, constraints(legs))
+    rng = np.random.default_rng(3)
+    n, k = 40, prob.model.k
+    orders = np.array([rng.permutation(5) for _ in range(n)])
+    X = prob.leg_lower + rng.random((n, 5, k)) * (prob.leg_upper - prob.leg_lower)
+    X = X.reshape(n, 5 * k)
+    F_all, S_all = prob.evaluate_partial(prob.initial_state(), orders, X)
+    F_blocks = np.empty_like(F_all)
+    for row in range(n):  # prefix of 2, then the other 3, from the stored state
+        _, s2 = prob.evaluate_partial(prob.initial_state(), orders[row:row + 1, :2], X[row:row + 1, :2 * k])
+        F_blocks[row] = prob.evaluate_partial(s2[0], orders[row:row + 1, 2:], X[row:row + 1, 2 * k:])[0][0]
+    np.testing.assert_allclose(F_blocks, F_all, rtol=1e-12)
+    ok = np.isfinite(F_all).all(axis=1)
+    assert ok.sum() > n // 2
+    assert_consistent(build_plans(prob.model, orders[ok], X[ok]), man)
+
+
+def test_leg_type_choice_same_orbit_phasing_raan_j2_otherwise_direct():
+    o1 = Orbit(a=1.1, e=0.0, i=97.8, raan=54.0)
+    o2 = Orbit(a=1.12, e=0.0, i=98.0, raan=54.0)
+    o3 = Orbit(a=1.1, e=0.0, i=97.8, raan=80.0)
+    sats = [Satellite("a", 10.0, o1, slot=0.0), Satellite("b", 10.0, o1, slot=120.0),
+            Satellite("c", 10.0, o2), Satellite("d", 10.0, o3)]
+    man = Manifest(id="k", vehicle=Vehicle(dry_mass=500.0, propellant=800.0, isp=450.0),
+                   start_orbit=o1, start_epoch=EPOCH, satellites=sats)
+    model = RouteModel(man, constraints({"a_d": [1.3, 1.3], "i_d": [97.8, 97.8], "tof1": [0.4, 0.4],
+                                         "tof2": [0.45, 0.45], "sweep": [150.0, 150.0]}))
+    S, rec = raw_records(model, [[0, 1, 2, 3]], np.zeros((1, 0)))
+    kinds = [int(x) for x in rec[0, :, REC["kind"]]]
+    assert kinds == [L.NONE, L.PHASING, L.DIRECT, L.J2_DRIFT]
+    # b released 120 deg (mean argument of latitude) ahead of where a's slot is then
+    body = man.central_body
+    lat = L.mean_latitude_rows(rec[0, :2, REC["a"]:REC["nu"] + 1].copy())
+    from deploy_planner.astro.j2 import secular_rates
+    _, wd, md = secular_rates(body.mu, body.radius, body.j2, 1.1 * body.du, 0.0, 97.8 * DEG)
+    dt = rec[0, 1, REC["t_release"]] - rec[0, 0, REC["t_release"]]
+    sep = math.degrees((lat[1] - lat[0] - (wd + md) * dt) % (2 * math.pi))
+    assert sep == pytest.approx(120.0, abs=0.5)
+    assert rec[0, 1, REC["n_rev"]] >= 1 and rec[0, 1, REC["prop_phasing"]] > 0
+    plans = build_plans(model, [[0, 1, 2, 3]], np.zeros((1, 0)))
+    assert [r.leg.kind for r in plans[0].releases] == ["none", "phasing", "lambert", "j2_drift"]
+    assert_consistent(plans, man)
+    # exploit_j2 off: the RAAN change is flown directly
+    model2 = RouteModel(man, constraints({"a_d": [1.3, 1.3], "i_d": [97.8, 97.8], "tof1": [0.4, 0.4],
+                                          "tof2": [0.45, 0.45], "sweep": [150.0, 150.0]},
+                                         opt={"exploit_j2": False}))
+    _, rec2 = raw_records(model2, [[0, 1, 2, 3]], np.zeros((1, 0)))
+    assert int(rec2[0, 3, REC["kind"]]) == L.DIRECT
+
+
+def test_slot_reached_after_transfer_onto_orbit_with_reference():
+    o1 = Orbit(a=1.1, e=0.0, i=97.8, raan=54.0)
+    o2 = Orbit(a=1.12, e=0.0, i=98.0, raan=54.0)
+    sats = [Satellite("a", 10.0, o1, slot=0.0), Satellite("c", 10.0, o2), Satellite("b", 10.0, o1, slot=240.0)]
+    man = Manifest(id="k", vehicle=Vehicle(dry_mass=500.0, propellant=800.0, isp=450.0),
+                   start_orbit=o1, start_epoch=EPOCH, satellites=sats)
+    model = RouteModel(man, constraints({"a_d": [1.3, 1.3], "i_d": [97.8, 97.8], "tof1": [0.4, 0.4],
+                                         "tof2": [0.45, 0.45], "sweep": [150.0, 150.0]}))
+    _, rec = raw_records(model, [[0, 1, 2]], np.zeros((1, 0)))
+    assert int(rec[0, 2, REC["kind"]]) == L.DIRECT and rec[0, 2, REC["phasing"]] > 0
+    assert_consistent(build_plans(model, [[0, 1, 2]], np.zeros((1, 0))), man)
+
+
+def test_ltan_target_and_disposal_are_consistent():
+    man = leo_manifest(3, disposal=True)
+    sats = list(man.satellites)
+    sats[1] = Satellite("sso", 8.0, Orbit(a=1.1, e=0.0, i=98.0, ltan_h=10.5))
+    man = Manifest(id="l", vehicle=man.vehicle, start_orbit=man.start_orbit, start_epoch=EPOCH,
+                   satellites=sats, disposal_orbit=man.disposal_orbit)
+    legs = {"a_d": [1.05, 1.3], "i_d": [66.0, 98.0], "tof1": [0.3, 0.7], "tof2": [0.3, 0.7]}
+    model = RouteModel(man, constraints(legs))
+    assert model.K[1, 3] == pytest.approx(Orbit(a=1.1, i=98.0, ltan_h=10.5).raan_at(man.start_jd) * DEG)
+    rng = np.random.default_rng(0)
+    X = model.leg_lower + rng.random((30, 3, model.k)) * (model.leg_upper - model.leg_lower)
+    orders = np.array([rng.permutation(3) for _ in range(30)])
+    plans = build_plans(model, orders, X.reshape(30, -1))
+    assert all(p.disposal is not None for p in plans)
+    good = [p for p in plans if not any("failed" in v for v in p.violations)]
+    assert good
+    assert_consistent(good, man)
+
+
+def test_constraints_penalise_and_mark_infeasible():
+    man = leo_manifest(4)
+    orders = np.array(list(itertools.permutations(range(4))))
+    free = RouteModel(man, constraints())
+    T = free.totals(free.advance(free.initial_state(), orders, np.zeros((24, 0)))[0])
+    limit = float(np.median(T[:, 1]))
+    model = RouteModel(man, constraints(max_mission_days=limit, max_release_days={"s2": 1.0},
+                                        propellant_budget=float(np.median(T[:, 0]))))
+    S, _ = model.advance(model.initial_state(), orders, np.zeros((24, 0)))
+    F = model.objectives(S)
+    V, names = model.violations(S)
+    assert names == ["max_mission_days", "propellant", "max_release_days.s2"]
+    assert (F >= model.totals(S) - 1e-12).all()
+    viol = (V > 0).any(axis=1)
+    assert viol.any() and (~viol).any() or viol.all()
+    assert (F[viol] > model.totals(S)[viol]).all()
+    plans = build_plans(model, orders, np.zeros((24, 0)))
+    assert [not p.feasible for p in plans] == list(viol)
+    assert_consistent(plans, man)
+
+
+def test_low_thrust_route_consistent_and_mass_never_below_dry():
+    man = leo_manifest(4, propulsion="low_thrust")
+    legs = {"a_d": [1.0314, 1.3], "i_d": [66.0, 68.0]}
+    model = RouteModel(man, constraints(legs))
+    assert model.free == ["a_d", "i_d"]
+    rng = np.random.default_rng(1)
+    X = model.leg_lower + rng.random((20, 4, 2)) * (model.leg_upper - model.leg_lower)
+    orders = np.array([rng.permutation(4) for _ in range(20)])
+    plans = build_plans(model, orders, X.reshape(20, -1))
+    assert all(r.leg.kind == "low_thrust_j2_drift" for p in plans for r in p.releases)
+    assert_consistent(plans, man)
+    # low thrust: the burn time is the propellant over the mass flow
+    r = plans[0].releases[0]
+    mdot = man.vehicle.total_thrust / (man.vehicle.isp * 9.80665)
+    assert r.leg.durations["transfer_1"] * DAY == pytest.approx(r.leg.variables["prop_1"] / mdot, rel=1e-9)
+
+
+def test_consistency_checker_detects_errors():
+    man = leo_manifest(3)
+    model = RouteModel(man, constraints())
+    plan = build_plans(model, [[2, 0, 1]], np.zeros((1, 0)))[0]
+    assert check_plan(plan, man) == []
+    plan.releases[1].mass_after += 0.01
+    assert any("mass after" in m for m in check_plan(plan, man))
+    plan.releases[1].mass_after -= 0.01
+    plan.releases[2].arrival = Orbit(a=plan.releases[2].arrival.a, e=0.0, i=plan.releases[2].arrival.i,
+                                     raan=plan.releases[2].arrival.raan + 0.01)
+    assert any("RAAN" in m for m in check_plan(plan, man))
+    plan2 = build_plans(model, [[2, 0, 1]], np.zeros((1, 0)))[0]
+    plan2.propellant += 1.0
+    plan2.duration += 0.01
+    msgs = check_plan(plan2, man)
+    assert any("propellant" in m for m in msgs) and any("duration" in m for m in msgs)
