@@ -21,7 +21,7 @@ def leo_manifest(n=4, propulsion="impulsive", disposal=False, raans=(10.0, 40.0,
     sats = [Satellite(id=f"s{k}", mass=5.0 + 3 * k,
                       orbit=Orbit(a=1.06 + 0.01 * k, e=0.0, i=66.0, raan=raans[k]))
             for k in range(n)]
-    v = (Vehicle(dry_mass=50.0, propellant=400.0, isp=320.0) if propulsion == "impulsive"
+    v = (Vehicle(dry_mass=50.0, propellant=1500.0, isp=320.0) if propulsion == "impulsive"
          else Vehicle(dry_mass=50.0, propellant=40.0, isp=3500.0, thrust=0.5, propulsion="low_thrust"))
     return Manifest(id="t", vehicle=v, start_orbit=Orbit(a=1.05, e=0.0, i=66.0, raan=0.0),
                     start_epoch=EPOCH, satellites=sats,

@@ -1,0 +1,84 @@
+"""planning.plan: each optimiser on a tiny impulsive scenario against brute force; progress,
+cancellation, determinism; every plan physically consistent; scenario files load."""
+import dataclasses
+import itertools
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from deploy_planner.model import Constraints
+from deploy_planner.planning import load_scenario, optimiser_settings, plan
+from deploy_planner.routing.consistency import assert_consistent
+from deploy_planner.routing.pareto import non_dominated
+from deploy_planner.routing.route import RouteModel
+from test.routing.test_route import FIXED, leo_manifest
+
+SCENARIOS = Path(__file__).resolve().parents[1] / "scenarios"
+
+
+def brute_front(man, cons):
+    model = RouteModel(man, cons)
+    orders = np.array(list(itertools.permutations(range(model.N))))
+    F = model.objectives(model.advance(model.initial_state(), orders, np.zeros((len(orders), 0)))[0])
+    keep = non_dominated(F)
+    return {tuple(model.ids[j] for j in orders[q]) for q in keep}, F[keep]
+
+
+@pytest.mark.parametrize("algo,opt", [
+    ("mopso", {"mopso": {"n_particles": 12, "n_generations": 15}}),
+    ("hybrid", {"hybrid": {"r": 2, "n_particles": [8, 4], "n_generations": [8, 4], "r_perc": 0.5,
+                           "max_branches": None}}),
+])
+def test_optimiser_finds_brute_force_front(algo, opt):
+    man = leo_manifest(4)
+    cons = Constraints(optimiser={"algorithm": algo, "leg_variables": FIXED, **opt})
+    best_orders, best_F = brute_front(man, cons)
+    plans, info = plan(man, cons, seed=1)
+    assert info.algorithm == algo and info.n_evaluations > 0
+    assert {tuple(p.order) for p in plans} == best_orders
+    got = np.array(sorted((p.propellant, p.duration) for p in plans))
+    np.testing.assert_allclose(got, best_F[np.argsort(best_F[:, 0])], rtol=1e-9)
+    assert_consistent(plans, man)
+
+
+def test_paco_with_leg_variables_consistent_and_deterministic():
+    man = leo_manifest(4)
+    legs = {"a_d": [1.1, 1.3], "i_d": [66.0, 66.0], "tof1": [0.45, 0.6], "tof2": [0.45, 0.6]}
+    cons = Constraints(optimiser={"algorithm": "paco", "leg_variables": legs,
+                                  "paco": {"n_ants": 4, "n_generations": 3, "inner": {"n_particles": 6,
+                                                                                      "n_generations": 4}}})
+    seen = []
+    plans, info = plan(man, cons, seed=2, progress=lambda p: seen.append(p.stage))
+    assert plans and "paco" in seen
+    assert_consistent(plans, man)
+    plans2, _ = plan(man, cons, seed=2)
+    assert [(p.order, p.propellant) for p in plans] == [(p.order, p.propellant) for p in plans2]
+    assert all(r.leg.kind == "j2_drift" for p in plans for r in p.releases)
+
+
+def test_progress_callback_cancels():
+    man = leo_manifest(4)
+    cons = Constraints(optimiser={"algorithm": "mopso", "leg_variables": FIXED,
+                                  "mopso": {"n_particles": 8, "n_generations": 50}})
+    calls = []
+    plans, info = plan(man, cons, seed=0, progress=lambda p: calls.append(p) or len(calls) < 3)
+    assert info.cancelled and len(calls) == 3
+    assert_consistent(plans, man)
+
+
+def test_unknown_algorithm_rejected():
+    with pytest.raises(ValueError):
+        optimiser_settings({"algorithm": "annealing"})
+
+
+@pytest.mark.parametrize("path", sorted(SCENARIOS.glob("*.yaml")), ids=lambda p: p.stem)
+def test_scenarios_load_and_evaluate_consistently(path):
+    man, cons = load_scenario(path)
+    opt = dict(cons.optimiser)
+    opt.update(mopso={"n_particles": 6, "n_generations": 2},
+               hybrid={"r": 2, "n_particles": [4], "n_generations": [1]},
+               paco={"n_ants": 2, "n_generations": 1, "inner": {"n_particles": 4, "n_generations": 1}})
+    plans, _ = plan(man, dataclasses.replace(cons, optimiser=opt), seed=0)
+    assert plans
+    assert_consistent([p for p in plans if not any("failed" in v for v in p.violations)], man)

@@ -1,0 +1,28 @@
+"""Timeline of a planned route: contiguous, dated events ending at each release."""
+import numpy as np
+
+from deploy_planner.astro.epochs import iso_to_jd
+from deploy_planner.routing.problem import build_plans
+from deploy_planner.routing.route import RouteModel
+from deploy_planner.schedule import timeline
+from test.routing.test_route import constraints, leo_manifest
+
+
+def test_timeline_events_contiguous_and_releases_at_plan_epochs():
+    man = leo_manifest(3, disposal=True)
+    model = RouteModel(man, constraints())
+    plan = build_plans(model, [[1, 0, 2]], np.zeros((1, 0)))[0]
+    tl = timeline(plan, man.start_epoch, plan_index=4)
+    assert tl.plan_index == 4
+    kinds = [e.kind for e in tl.events]
+    assert kinds.count("release") == 3 and kinds[-1] == "disposal"
+    assert {"burn", "drift_wait"} <= set(kinds)
+    assert abs(iso_to_jd(tl.events[0].start) - man.start_jd) < 1e-7
+    for a, b in zip(tl.events, tl.events[1:]):
+        assert abs(iso_to_jd(a.end) - iso_to_jd(b.start)) < 2e-7
+        assert iso_to_jd(a.end) >= iso_to_jd(a.start)
+    rel = [e for e in tl.events if e.kind == "release"]
+    assert [e.satellite_id for e in rel] == plan.order
+    assert [e.start for e in rel] == [r.epoch for r in plan.releases]
+    assert rel[0].details["elements"]["raan"] == plan.releases[0].arrival.raan
+    assert abs(iso_to_jd(tl.events[-1].end) - man.start_jd - plan.duration) < 2e-7
