@@ -133,7 +133,8 @@ def orbit_average(kep, mu, law, breaks_E=(), rates=None):
     return out / (TWO_PI * scale)
 
 
-def integrate_cartesian(kep0, mu, law, t_end, rtol=1e-10, atol=1e-9, max_step=np.inf, events=None):
+def integrate_cartesian(kep0, mu, law, t_end, rtol=1e-10, atol=1e-9, max_step=np.inf, events=None,
+                        dense_output=False):
     """Integrate r'' = -mu r / r^3 + u(law) with DOP853; returns the solve_ivp result.
 
     law(kep) -> u_rtn, evaluated on the osculating elements of the current state, so any
@@ -149,4 +150,4 @@ def integrate_cartesian(kep0, mu, law, t_end, rtol=1e-10, atol=1e-9, max_step=np
         return np.concatenate((y[3:], acc))
 
     return solve_ivp(rhs, (0.0, t_end), kep2rv(kep0, mu), method="DOP853", rtol=rtol, atol=atol,
-                     max_step=max_step, events=events, dense_output=False)
+                     max_step=max_step, events=events, dense_output=dense_output)
