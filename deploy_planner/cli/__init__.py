@@ -3,9 +3,9 @@
 import argparse
 import sys
 
-from . import demo, transfer
+from . import demo, plan, transfer
 
-VERBS = {"transfer": transfer, "demo": demo}
+VERBS = {"transfer": transfer, "demo": demo, "plan": plan}
 
 
 def build_parser() -> argparse.ArgumentParser:
