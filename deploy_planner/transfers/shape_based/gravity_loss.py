@@ -10,6 +10,9 @@ cheaper of the two coaxial apse-to-apse two-impulse ("elliptic Hohmann")
 transfers between the same orbits (periapsis of 1 -> apoapsis of 2, or apoapsis
 of 1 -> periapsis of 2). Both are Keplerian and scale-free: GL depends on e and
 da_frac only, not on a or mu (tested).
+
+Run (the table of docs/low_thrust_strategies.md):
+    NUMBA_CACHE_DIR=.numba_cache .venv/bin/python -m deploy_planner.transfers.shape_based.gravity_loss
 """
 import math
 
@@ -74,3 +77,22 @@ def gravity_loss_table(mu, a_values, e_values, da_frac=0.1, n_nodes=200):
         for j, e in enumerate(e_values):
             out[i, j] = gravity_loss(float(mu), float(a), float(e), float(da_frac), int(n_nodes))
     return out
+
+
+def main():
+    """Print the gravity-loss table of docs/low_thrust_strategies.md (10 % a change)."""
+    from ...astro.constants import MU_EARTH, R_EARTH
+
+    a_du = (1.1, 2.0, 4.0, 6.6108)
+    e_values = (0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
+    for frac in (0.1, -0.1):
+        gl = gravity_loss_table(MU_EARTH, [a * R_EARTH for a in a_du], e_values, frac, 200)
+        print(f"da/a = {frac:+.0%}")
+        print("| a [DU] | " + " | ".join(f"e {e:g}" for e in e_values) + " |")
+        print("| --- " * (len(e_values) + 1) + "|")
+        for a, row in zip(a_du, gl):
+            print(f"| {a:g} | " + " | ".join(f"{g:.2f}" for g in row) + " |")
+
+
+if __name__ == "__main__":
+    main()
