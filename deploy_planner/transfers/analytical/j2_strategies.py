@@ -388,3 +388,34 @@ def strategy3_state(mu, radius, j2, a0, af, i0, i_f, raan0, eps, psi1, psi2, tof
     s = 1.0 if i_f >= i0 else -1.0
     i = i0 + s * 2.0 / math.pi * eps * math.sqrt(af / mu) * math.sin(psi2) * min(t - tof1, tof2)
     return af, i, raan1 + inc_phase(mu, radius, j2, af, i0, i, eps, psi2)[2]
+
+
+# --------------------------------------------------------------------------- batches
+
+STRATEGY_COLUMNS = ("status", "psi1", "beta1", "psi2", "tof1", "tof2", "dv", "dv1", "dv2", "k")
+
+
+@njit(cache=True, nogil=True)
+def strategies_batch(strategy, mu, radius, j2, a0, af, i0, i_f, raan0, raan_f, eps, tof):
+    """Strategy 1, 2 or 3 for n candidates: arrays a0 ... tof of shape (n,) (units as strategy1).
+
+    Returns (n, 10) float64 with columns STRATEGY_COLUMNS: status, psi1 [rad], beta1 [rad],
+    psi2 [rad], tof1 [s], tof2 [s], dv, dv1, dv2 [km/s], k. Columns a strategy has no use for
+    are 0 (strategy 1: psi1 = psi, beta1 = beta, dv1 = dv; strategy 3: beta1 = 0, beta2 = pi/2).
+    """
+    n = a0.shape[0]
+    out = np.zeros((n, 10))
+    for j in range(n):
+        if strategy == 1:
+            r1 = strategy1(mu, radius, j2, a0[j], af[j], i0[j], i_f[j], raan0[j], raan_f[j], eps[j], tof[j])
+            out[j, 0], out[j, 1], out[j, 2], out[j, 4], out[j, 5] = r1[0], r1[1], r1[2], r1[3], r1[4]
+            out[j, 6], out[j, 7], out[j, 9] = r1[5], r1[5], r1[6]
+        elif strategy == 2:
+            r2 = strategy2(mu, radius, j2, a0[j], af[j], i0[j], i_f[j], raan0[j], raan_f[j], eps[j], tof[j])
+            out[j, 0], out[j, 1], out[j, 2], out[j, 3], out[j, 4] = r2[0], r2[1], r2[2], r2[3], r2[4]
+            out[j, 5], out[j, 6], out[j, 7], out[j, 8], out[j, 9] = r2[5], r2[6], r2[7], r2[8], r2[9]
+        else:
+            r3 = strategy3(mu, radius, j2, a0[j], af[j], i0[j], i_f[j], raan0[j], raan_f[j], eps[j], tof[j])
+            out[j, 0], out[j, 1], out[j, 3], out[j, 4], out[j, 5] = r3[0], r3[1], r3[2], r3[3], r3[4]
+            out[j, 6], out[j, 7], out[j, 8], out[j, 9] = r3[5], r3[6], r3[7], r3[8]
+    return out

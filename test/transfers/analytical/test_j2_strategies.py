@@ -223,3 +223,19 @@ def test_strategy_histories_against_integrated_averaged_dynamics(frac):
     h = js.strategy3_state(MU, R, J2, a0, af, i0, i_f, o0, eps, psi1, psi2, t1, t)
     assert h[0] == pytest.approx(y[0], rel=1e-9) and h[1] == pytest.approx(y[1], abs=1e-9)
     assert h[2] == pytest.approx(y[2], abs=1e-7)
+
+
+def test_strategies_batch_equals_scalar_calls():
+    rng = np.random.default_rng(11)
+    n = 6
+    a0 = rng.uniform(7000, 12000, n)
+    cols = [a0, a0 + rng.uniform(2000, 15000, n), rng.uniform(0.5, 1.2, n), rng.uniform(0.5, 1.2, n),
+            rng.uniform(0, 6, n), rng.uniform(0, 6, n), np.full(n, 1.5e-7), rng.uniform(300, 900, n) * DAY]
+    for s, fun in ((1, js.strategy1), (2, js.strategy2), (3, js.strategy3)):
+        out = js.strategies_batch(s, MU, R, J2, *cols)
+        assert out.shape == (n, len(js.STRATEGY_COLUMNS))
+        for j in range(n):
+            r = fun(MU, R, J2, *(c[j] for c in cols))
+            assert out[j, 0] == r[0]
+            assert out[j, 6] == (r[5] if s != 2 else r[6])
+            assert out[j, 4] == (r[3] if s != 2 else r[4])
