@@ -16,11 +16,12 @@ Modules: :mod:`.edelbaum`, :mod:`.semimajor`, :mod:`.eccentricity`, :mod:`.plane
 
 Fidelity switch design
 ----------------------
-A leg model is chosen by a fidelity name: ``"analytical"`` (this package: closed forms, ~1 us
-per leg, used for routing heuristics and first MOPSO generations), then the averaged and
-shape-based models of ``transfers/`` for refinement. Selection happens in Python at the edge
-(once per batch), never inside kernels: callers look a law up here and call its kernels on
-arrays. ``estimate.estimate_dv`` is the entry point routing uses for many pairs.
+A leg model is chosen by a fidelity name: ``"analytical"`` (this package: closed forms,
+~0.3 us per estimate_dv pair, a few ms per J2-strategy solve; for routing heuristics and first
+optimiser generations), then the shape-based models of ``transfers/`` for refinement. The
+switch itself lives in ``transfers/low_thrust.py`` and selects once per batch, in Python,
+never inside kernels: callers look a law up here and call its kernels on arrays.
+``estimate.estimate_dv`` is the entry point routing uses for many pairs.
 """
 from dataclasses import dataclass
 from typing import Callable, Dict, Optional, Tuple
