@@ -128,8 +128,18 @@ def study(body: CentralBody, orbit_from: Orbit, orbit_to: Orbit, mass: float, is
         i_d = rng.uniform(lo_i, hi_i, n) * DEG
         tof1 = rng.uniform(0.0, t_max, n)
         tof2 = rng.uniform(0.0, t_max, n)
-        legs = j2_drift(body, kep1, kep2, 0.0, a_d, i_d, tof1, tof2, mass, isp, jd0, r_min=r_min)
-        x = np.column_stack((a_d / body.du, i_d / DEG, tof1 / DAY, tof2 / DAY))
-        fronts.append(_front("j2_drift", ("a_d_du", "i_d_deg", "tof1_days", "tof2_days"), x,
-                             legs, notes))
+        names = ("a_d_du", "i_d_deg", "tof1_days", "tof2_days")
+        if lo_i == hi_i == orbit_from.i == orbit_to.i:
+            sweeps = (math.pi, math.pi)  # coplanar legs: seed 000 Table 3.1 as printed
+        else:
+            # a plane change on a half-revolution arc is ill-conditioned: free sweeps
+            sweeps = (rng.uniform(0.5 * math.pi, 1.5 * math.pi, n),
+                      rng.uniform(0.5 * math.pi, 1.5 * math.pi, n))
+            names += ("sweep1_deg", "sweep2_deg")
+        legs = j2_drift(body, kep1, kep2, 0.0, a_d, i_d, tof1, tof2, mass, isp, jd0, r_min=r_min,
+                        sweep1=sweeps[0], sweep2=sweeps[1])
+        cols = [a_d / body.du, i_d / DEG, tof1 / DAY, tof2 / DAY]
+        if len(names) == 6:
+            cols += [sweeps[0] / DEG, sweeps[1] / DEG]
+        fronts.append(_front("j2_drift", names, np.column_stack(cols), legs, notes))
     return fronts

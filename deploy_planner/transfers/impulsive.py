@@ -63,14 +63,16 @@ def lambert(body: CentralBody, kep1, kep2_ref, dt_ref, nu1, nu2, tof, m0, isp, j
 
 
 def j2_drift(body: CentralBody, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2, m0, isp, jd0,
-             r_min=None, correct_leg2=True) -> LegBatch:
-    """J2-drift two-leg transfers for candidates a_d [km], i_d [rad], tof1, tof2 [s] (n,)."""
+             r_min=None, correct_leg2=True, sweep1=np.pi, sweep2=np.pi) -> LegBatch:
+    """J2-drift two-leg transfers for candidates a_d [km], i_d [rad], tof1, tof2 [s]
+    and the legs' argument-of-latitude sweeps [rad] (n,); sweeps default to pi
+    (seed 000 Table 3.1)."""
     a_d = _arr(a_d)
     n = a_d.shape[0]
     dv, prop, dur, arrival, status = _j2.j2_drift_batch(
         body.mu, body.radius, body.j2, np.asarray(kep1, float), np.asarray(kep2_ref, float),
-        float(dt_ref), a_d, _arr(i_d, n), _arr(tof1, n), _arr(tof2, n), float(m0), float(isp),
-        _r_min(body, r_min), bool(correct_leg2))
+        float(dt_ref), a_d, _arr(i_d, n), _arr(tof1, n), _arr(tof2, n), _arr(sweep1, n),
+        _arr(sweep2, n), float(m0), float(isp), _r_min(body, r_min), bool(correct_leg2))
     total_prop = prop.sum(axis=1)
     return LegBatch(total_prop, dv, dur, _j2.PART_NAMES, arrival, jd0 + dur.sum(axis=1) / DAY,
                     m0 - total_prop, status, extras={"propellant_per_leg": prop, "a_d": a_d,

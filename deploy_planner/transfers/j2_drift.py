@@ -14,6 +14,11 @@ Choices (docs/validation.md, "J2 drift"):
   eqs. 4.1a-b. Without it the wait follows eq. 3.2c literally.
 - the second leg arrives half a revolution (argument of latitude + pi) after
   its departure point, the Hohmann-like choice of Table 3.1 applied again.
+  Between planes of different inclination a half-revolution Lambert arc is
+  ill-conditioned (its plane is fixed by two nearly opposite vectors), so
+  :func:`j2_drift_swept_kernel` makes both sweeps (argument-of-latitude
+  advance of each leg) variables, as seed 001 does for its Lambert legs;
+  :func:`j2_drift_kernel` is the Table 3.1 form, sweeps = pi.
 - a drift in the wrong direction waits for 2 pi minus the gap.
 - anomalies follow :func:`deploy_planner.astro.elements.normalize_kep`.
 """
@@ -38,12 +43,21 @@ MAX_DRIFT_WAIT = 100.0 * 365.25 * 86400.0
 @njit(cache=True, nogil=True)
 def j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2, m0, isp,
                     r_min, correct_leg2):
+    """Seed 000 Table 3.1 form of :func:`j2_drift_swept_kernel` (both sweeps pi)."""
+    return j2_drift_swept_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2,
+                                 math.pi, math.pi, m0, isp, r_min, correct_leg2)
+
+
+@njit(cache=True, nogil=True)
+def j2_drift_swept_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2, sweep1,
+                          sweep2, m0, isp, r_min, correct_leg2):
     """One J2-drift two-leg transfer.
 
     kep1 (6,): vehicle elements at departure [km, rad]; kep2_ref (6,): target
     orbit at its reference epoch, dt_ref [s] = departure epoch minus that
-    epoch; a_d [km], i_d [rad]: drift orbit; tof1, tof2 [s]; m0 [kg]; isp [s];
-    r_min [km]: minimum periapsis of the transfer arcs.
+    epoch; a_d [km], i_d [rad]: drift orbit; tof1, tof2 [s]; sweep1, sweep2
+    [rad]: argument-of-latitude advance of leg 1 (from theta_1 + omega_d) and of
+    leg 2; m0 [kg]; isp [s]; r_min [km]: minimum periapsis of the transfer arcs.
 
     Returns (dv (4,) [km/s], prop1, prop2 [kg], t_wait [s], arrival_kep (6,),
     status).
@@ -63,7 +77,7 @@ def j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2
     kep_d[2] = i_d
     kep_d[3] = kep1[3]
     kep_d[4] = 0.0  # circular: the argument of latitude lives in nu
-    nu_d = wrap_2pi(argp_d + kep1[5] + math.pi)
+    nu_d = wrap_2pi(argp_d + kep1[5] + sweep1)
     kep_d[5] = nu_d
     # leg 1: Lambert from the vehicle's position to the drift orbit
     rv1, rv_d = states_for_leg(mu, kep1, kep_d, kep1[5], nu_d)
@@ -84,7 +98,7 @@ def j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2
     kd_end = drift_elements(mu, radius, j2, kep_d, t_wait)
     k2_end = drift_elements(mu, radius, j2, kep2_ref, dt_ref + tof1 + t_wait + tof2)
     u_dep = kd_end[5]  # circular drift orbit: nu is the argument of latitude
-    nu_arr = wrap_2pi(u_dep + math.pi - k2_end[4])
+    nu_arr = wrap_2pi(u_dep + sweep2 - k2_end[4])
     rv_dep, rv_arr = states_for_leg(mu, kd_end, k2_end, u_dep, nu_arr)
     d2a, d2b, _, st = lambert_between_states(mu, rv_dep, rv_arr, tof2, r_min)
     if st != _leg.OK:
@@ -100,9 +114,10 @@ def j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2
 
 
 @njit(cache=True, nogil=True)
-def j2_drift_batch(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2, m0, isp,
-                   r_min, correct_leg2):
-    """:func:`j2_drift_kernel` over candidates a_d, i_d, tof1, tof2 (n,) each.
+def j2_drift_batch(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2, sweep1, sweep2,
+                   m0, isp, r_min, correct_leg2):
+    """:func:`j2_drift_swept_kernel` over candidates a_d, i_d, tof1, tof2, sweep1,
+    sweep2 (n,) each.
 
     Returns dv (n, 4) [km/s], propellant (n, 2) [kg] per leg, durations (n, 3)
     [s] (transfer_1, drift_wait, transfer_2), arrival_kep (n, 6), status (n,).
@@ -114,9 +129,10 @@ def j2_drift_batch(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, tof1, tof2,
     arrival = np.zeros((n, 6))
     status = np.zeros(n, dtype=np.int64)
     for j in range(n):
-        d, p1, p2, tw, arr, st = j2_drift_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d[j],
-                                                 i_d[j], tof1[j], tof2[j], m0, isp, r_min,
-                                                 correct_leg2)
+        d, p1, p2, tw, arr, st = j2_drift_swept_kernel(mu, radius, j2, kep1, kep2_ref, dt_ref,
+                                                       a_d[j], i_d[j], tof1[j], tof2[j],
+                                                       sweep1[j], sweep2[j], m0, isp, r_min,
+                                                       correct_leg2)
         dv[j] = d
         prop[j, 0] = p1
         prop[j, 1] = p2

@@ -145,3 +145,24 @@ def test_wait_closes_the_gap_under_integrated_j2_dynamics():
     # the gap was 3 deg at the start: half way through the wait it is still open
     half = _mean_raan_after(kep1, 0.5 * t_wait)
     assert abs(math.degrees(half - _mean_raan_after(kep2, tof1 + 0.5 * t_wait))) > 1.0
+
+
+def test_free_sweeps_avoid_the_ill_conditioned_half_revolution_plane_change():
+    """Planes 5 deg apart in inclination: the Table 3.1 half-revolution legs pay
+    for a plane fixed by nearly opposite vectors; a sweep away from pi does not."""
+    kep1 = np.array([7000.0, 0.0, d(60.0), d(20.0), 0.0, 0.0])
+    kep2 = np.array([7300.0, 0.0, d(65.0), 0.0, 0.0, 0.0])
+    half = j2_drift(EARTH, kep1, kep2, 0.0, [7100.0], [d(62.0)], [2950.0], [3000.0], 100.0, 300.0,
+                    JD0)
+    sweeps = np.linspace(0.6 * math.pi, 1.4 * math.pi, 33)
+    n = sweeps.size
+    swept = j2_drift(EARTH, kep1, kep2, 0.0, np.full(n, 7100.0), np.full(n, d(62.0)),
+                     np.full(n, 2950.0), np.full(n, 3000.0), 100.0, 300.0, JD0,
+                     sweep1=np.full(n, math.pi), sweep2=sweeps)
+    assert swept.feasible.any()
+    best = swept.dv[swept.feasible].sum(axis=1).min()
+    assert best < 0.5 * half.dv[0].sum()
+    # the pi sweep reproduces the Table 3.1 kernel exactly
+    k = int(np.argmin(np.abs(sweeps - math.pi)))
+    assert sweeps[k] == pytest.approx(math.pi)
+    assert swept.dv[k] == pytest.approx(half.dv[0], rel=1e-12)
