@@ -1,6 +1,8 @@
 """Lambert solver: boundary conditions on random geometries, textbook cases,
 independent integration, multi-revolution branches, pykep cross-check."""
+import json
 import math
+import subprocess
 import sys
 import types
 
@@ -315,35 +317,54 @@ def test_multirev_branches_and_lower_energy():
     assert checked > 50
 
 
-def _import_pykep():
-    """pykep 3.0.1's wheel lacks trajopt/gym data files; stub that submodule."""
-    if "pykep" not in sys.modules:
-        sys.modules.setdefault("pykep.trajopt.gym", types.ModuleType("pykep.trajopt.gym"))
-    try:
-        import pykep
-        return pykep
-    except Exception:  # noqa: BLE001 - any import failure means "absent"
-        return None
+PYKEP_CHILD = r"""
+import os, sys, types, json
+import numpy as np
+sys.modules.setdefault("pykep.trajopt.gym", types.ModuleType("pykep.trajopt.gym"))
+try:
+    import pykep as pk
+except Exception:
+    print(json.dumps(None)); sys.stdout.flush(); os._exit(0)
+d = np.load(sys.argv[1])
+out = []
+for mu, r1, r2, tof, m in zip(d["mu"], d["r1"], d["r2"], d["tof"], d["revs"]):
+    lp = pk.lambert_problem(list(r1), list(r2), float(tof), float(mu), False, int(m))
+    out.append({"nmax": int(lp.Nmax), "v0": [list(v) for v in lp.v0], "v1": [list(v) for v in lp.v1]})
+print(json.dumps(out)); sys.stdout.flush()
+os._exit(0)  # pykep's extension can abort during interpreter teardown
+"""
 
 
-def test_against_pykep(cases):
-    pk = _import_pykep()
-    if pk is None:
-        pytest.skip("pykep not importable")
+def _pykep_solutions(mu, r1, r2, tof, revs, tmp_path):
+    """pykep's lambert_problem for each case, run in a child process: pykep
+    3.0.1's wheel misses data files (stubbed) and can abort at interpreter exit,
+    which must not take the test session down."""
+    path = tmp_path / "cases.npz"
+    np.savez(path, mu=mu, r1=r1, r2=r2, tof=tof, revs=revs)
+    res = subprocess.run([sys.executable, "-c", PYKEP_CHILD, str(path)], capture_output=True,
+                         text=True, timeout=300)
+    lines = [ln for ln in res.stdout.splitlines() if ln.startswith(("[", "null"))]
+    return json.loads(lines[-1]) if lines else None
+
+
+def test_against_pykep(cases, tmp_path):
     n_cmp = 0
     worst = 0.0
     for label, mu, r1, r2, tof, revs in (cases[0], cases[5]):
-        for j in range(200):
+        k = 200
+        sols = _pykep_solutions(np.full(k, mu), r1[:k], r2[:k], tof[:k], revs[:k], tmp_path)
+        if sols is None:
+            pytest.skip("pykep not importable (a benchmark-only dependency)")
+        for j in range(k):
             m = int(revs[j])
-            lp = pk.lambert_problem(list(r1[j]), list(r2[j]), float(tof[j]), mu, False, m)
-            if lp.Nmax < m:
+            if sols[j]["nmax"] < m:
                 continue
             for idx, left in ((0, True),) if m == 0 else ((2 * m - 1, True), (2 * m, False)):
                 v1, v2, st, meth, x = L.lambert_branch_kernel(mu, r1[j], r2[j], tof[j], m, left, True)
                 if st == L.STATUS_NO_SOLUTION:
                     continue  # pykep's Nmax test is coarser than ours near T_min
-                e1 = np.linalg.norm(v1 - np.array(lp.v0[idx])) / np.linalg.norm(v1)
-                e2 = np.linalg.norm(v2 - np.array(lp.v1[idx])) / np.linalg.norm(v2)
+                e1 = np.linalg.norm(v1 - np.array(sols[j]["v0"][idx])) / np.linalg.norm(v1)
+                e2 = np.linalg.norm(v2 - np.array(sols[j]["v1"][idx])) / np.linalg.norm(v2)
                 worst = max(worst, e1, e2)
                 assert max(e1, e2) < 1e-8, (label, j, m, left, e1, e2)
                 n_cmp += 1
