@@ -4,7 +4,6 @@ import json
 import math
 import subprocess
 import sys
-import types
 
 import numpy as np
 import pytest
