@@ -71,6 +71,80 @@ def j2_drift_example(samples):
     return "\n".join(rows), fronts, dt
 
 
+def low_thrust_tables():
+    """Seed 000 Table 4.2, seed 002 Table 5.2 (no eclipse), seed 000 Table 4.7."""
+    from deploy_planner.astro.bodies import EARTH
+    from deploy_planner.astro.constants import MU_EARTH, R_EARTH
+    from deploy_planner.astro.elements import kep_to_mee
+    from deploy_planner.routing.pareto import non_dominated
+    from deploy_planner.transfers.low_thrust_j2_drift import low_thrust_j2_drift
+    from deploy_planner.transfers.shape_based import multi_rev
+
+    d = math.pi / 180.0
+    jd0 = 2459050.5
+    leo = kep_to_mee(np.array([1.3136 * R_EARTH, 0.1, 30 * d, 0.0, 0.0, 0.0]))
+    rows42 = []
+    for thrust, p_s, t_s, n_s in ((10.0, 13.88, 1.2589, 5), (1.0, 13.89, 11.3462, 46),
+                                  (0.1, 13.89, 107.5011, 452)):
+        for a_geo in (5.6108, 6.6108):
+            geo = kep_to_mee(np.array([a_geo * R_EARTH, 0.0, 0.0, 0.0, 0.0, 0.0]))
+            leg = multi_rev(MU_EARTH, leo, geo, 3500.0, 100.0, thrust, jd0, eclipse=False, n_nodes=50)
+            p, t, n = leg.propellant[0], leg.duration[0] / 86400.0, int(leg.extras["n_rev"][0])
+            rows42.append(f"| {thrust:g} | {a_geo} | {p_s} / {p:.3f} ({100 * (p / p_s - 1):+.1f} %) | "
+                          f"{t_s} / {t:.4f} ({100 * (t / t_s - 1):+.1f} %) | {n_s} / {n} |")
+    rp, ra = 1.8816 * R_EARTH, 1.9207 * R_EARTH
+    park = kep_to_mee(np.array([0.5 * (rp + ra), (ra - rp) / (ra + rp), 5.4 * d, 0.0, 0.0, 0.0]))
+    geo = kep_to_mee(np.array([6.6108 * R_EARTH, 0.0, 0.0, 0.0, 0.0, 0.0]))
+    leg = multi_rev(MU_EARTH, park, geo, 3800.0, 800.0, 0.5, jd0, backward=True, eclipse=False,
+                    n_nodes=50)
+    p, t, n = leg.propellant[0], leg.duration[0] / 86400.0, int(leg.extras["n_rev"][0])
+    row52 = (f"| no eclipse | 61.59 / {p:.2f} ({100 * (p / 61.59 - 1):+.1f} %) | 66.5 / {t:.2f} "
+             f"({100 * (t / 66.5 - 1):+.1f} %) | 214 / {n} ({100 * (n / 214 - 1):+.1f} %) |")
+    rows47 = []
+    for raan1, raan2 in ((30.0, 0.0), (0.0, 30.0)):
+        k1 = np.array([1.1 * R_EARTH, 0.1, 67 * d, raan1 * d, 0.0, 0.0])
+        k2 = np.array([1.3 * R_EARTH, 0.0, 67 * d, raan2 * d, 0.0, 0.0])
+        a_d = np.random.default_rng(0).uniform(1.05, 1.5, 600) * R_EARTH
+        legs = low_thrust_j2_drift(EARTH, k1, k2, 0.0, a_d, 67 * d, 100.0, 3500.0, 0.1, jd0,
+                                   workers=2)
+        f = np.c_[legs.propellant, legs.duration / 86400.0]
+        f[~legs.feasible] = np.inf
+        idx = non_dominated(f)
+        j = idx[-1]
+        rows47.append(f"| {raan1:g} -> {raan2:g} | {len(idx)} | {a_d[j] / R_EARTH:.4f} | "
+                      f"{legs.propellant[j]:.3f} | {legs.duration[j] / 86400.0:.2f} | "
+                      f"{a_d[idx].min() / R_EARTH:.3f}-{a_d[idx].max() / R_EARTH:.3f} |")
+    return "\n".join(rows42), row52, "\n".join(rows47)
+
+
+def seed003_chapter3():
+    """Seed 003 chapter 3 example with the thesis constants (J2 strategies)."""
+    from deploy_planner.transfers.analytical import j2_strategies as js
+
+    mu, r, j2, day = 398600.0, 6378.136, 1082.63e-6, 86400.0
+    ex = (mu, r, j2, 10000.0, 24200.0, math.radians(51.0), math.radians(56.0), 0.0,
+          math.radians(150.0), 1.5e-7, 600 * day)
+    deg = math.degrees
+    rows = []
+
+    def row(name, got, seed):
+        rows.append(f"| {name} | {seed:g} | {got:.5g} | {100 * (got - seed) / seed:+.3f} % |")
+
+    st, psi, beta, t1, t2, dv, k = js.strategy1(*ex)
+    row("S1 psi_bar [deg]", deg(psi), 67.02), row("S1 beta_bar [deg]", deg(beta), 14.1)
+    row("S1 ToF1 [d]", t1 / day, 359.1), row("S1 ToF2 [d]", t2 / day, 240.9)
+    row("S1 dv [km/s]", dv, 2.32)
+    q = js.strategy2_given_tof1(*ex, 474.07 * day)
+    row("S2 psi_bar1 [deg] (ToF1 = 474.07 d)", deg(q[1]), 33.75)
+    row("S2 beta_bar1 [deg]", deg(q[2]), 11.82), row("S2 psi_bar2 [deg]", deg(q[3]), 0.29)
+    row("S2 ToF2 [d]", q[5] / day, 125.93), row("S2 dv [km/s]", q[6], 2.31)
+    st, p1, p2, t1, t2, dv, dv1, dv2, k = js.strategy3(*ex)
+    row("S3 psi_bar1 [deg]", deg(p1), 34.21), row("S3 psi_bar2 [deg]", deg(p2), 17.56)
+    row("S3 ToF1 [d]", t1 / day, 457.7), row("S3 ToF2 [d]", t2 / day, 142.3)
+    row("S3 dv [km/s]", dv, 2.6201)
+    return "\n".join(rows)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer samples (for a smoke run)")
@@ -79,10 +153,13 @@ def main(argv=None):
     phasing = phasing_table_4_9()
     j2rows, fronts, j2_seconds = j2_drift_example(samples)
     j2 = {fr.strategy: fr for fr in fronts}["j2_drift"]
+    t42, t52, t47 = low_thrust_tables()
+    s003 = seed003_chapter3()
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     text = TEMPLATE.format(stamp=stamp, machine=f"{platform.machine()}, {os.cpu_count()} cores",
                            phasing=phasing, j2rows=j2rows, samples=samples,
-                           j2_front=j2.legs.n, j2_feasible=j2.feasible, j2_seconds=j2_seconds)
+                           j2_front=j2.legs.n, j2_feasible=j2.feasible, j2_seconds=j2_seconds,
+                           t42=t42, t52=t52, t47=t47, s003=s003)
     with open(OUT, "w") as fh:
         fh.write(text)
     print(f"wrote {OUT}")
@@ -168,6 +245,52 @@ Decisions (tested in `test/transfers/test_j2_drift.py`):
   meet within 0.05 deg of an initial 3 deg gap.
 - Both planes polar (no differential drift): status `no relative RAAN drift`;
   the drift inclination must leave 90 deg (seed 000 §3.2).
+
+## Low thrust: shape-based multi-revolution transfers
+
+Seed 000 Table 4.2, LEO (1.3136 DU, e 0.1, i 30 deg) to GEO, 100 kg, Isp 3500 s,
+50 nodes per revolution, no eclipses; seed / this project. Table 4.1 prints the
+GEO semi-major axis as 5.6108 DU; that orbit (not 6.6108 DU) reproduces the
+table's revolution counts, so the printed value is kept (docs/shape_based.md,
+decision D11; tests in `test/transfers/shape_based/test_multi_rev.py`).
+
+| T [N] | target a [DU] | propellant [kg] | TOF [d] | revolutions |
+| --- | --- | --- | --- | --- |
+{t42}
+
+Seed 002 Table 5.2, parking orbit (r_p 1.8816, r_a 1.9207 DU, i 5.4 deg) to GEO,
+backward from 800 kg dry mass, Isp 3800 s, 0.5 N; seed / this project. The
+eclipse columns need the seed's parking-orbit optimisation and arrival season
+and are not reproduced.
+
+| case | propellant [kg] | TOF [d] | revolutions |
+| --- | --- | --- | --- |
+{t52}
+
+Seed 000 Table 4.7 (§4.2), low-thrust J2-drift two-leg transfer, KP_1 =
+(1.1 DU, 0.1, 67 deg, Omega_1), KP_2 = (1.3 DU, 0, 67 deg, Omega_2), 100 kg,
+Isp 3500 s, 0.1 N, 600 seeded samples of a_d in [1.05, 1.5] DU. Seed, first
+example: fastest solution a_d 1.1432 DU, 3.79 kg, 31.86 d; second example
+(Omega 0 -> 30 deg): a_d above a_2 at the fast end.
+
+| Omega_1 -> Omega_2 [deg] | front size | fastest a_d [DU] | fastest propellant [kg] | fastest duration [d] | a_d range on the front [DU] |
+| --- | --- | --- | --- | --- | --- |
+{t47}
+
+Gravity losses (seed 000 Fig. 4.13), low-thrust phasing (eq. 4.2) and the
+shape-based / Edelbaum cross-fidelity grid: [low_thrust_strategies.md](low_thrust_strategies.md).
+
+## Analytical laws and J2 strategies (seed 003 chapter 3 example)
+
+10000 -> 24200 km, 51 -> 56 deg, Omega 0 -> 150 deg, 600 d, epsilon = 1.5e-4 m/s^2,
+thesis constants (mu 398600, R 6378.136 km, J2 1082.63e-6). The S2 psi_bar2 gap
+comes from the rounding of the printed ToF1 = 474.07 d (psi_bar2 moves about
+1.2 deg per day of ToF1 there); details and every law's checks in
+[analytical_laws.md](analytical_laws.md).
+
+| quantity | seed 003 | this project | difference |
+| --- | --- | --- | --- |
+{s003}
 
 ## Astrodynamics core
 
