@@ -150,8 +150,12 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     t_thrust = 0.0
     fallbacks = 0
     gap = 1.0  # remaining fraction of the initial element gap
-    step1 = 0.0  # previous two steps, as fractions of the initial gap
-    step2 = 0.0
+    # logs of the previous four steps (root estimates, fractions of the initial gap), newest first
+    l1 = 0.0
+    l2 = 0.0
+    l3 = 0.0
+    l4 = 0.0
+    n_hist = 0
     n_eval = 0
     # aim at the middle of the accepted band [T (1 - eta_rtol), T]
     target = thrust * (1.0 - 0.5 * eta_rtol)
@@ -162,13 +166,20 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         if use_j2 and free_raan:
             rotate_raan_mee(far, -raan_gap(cur, far))
         sun = sun_direction(jd0 + t / DAY)
-        # first guess: the previous steps extrapolated geometrically
-        if step1 <= 0.0 or gap <= 0.0:  # (gap 0: a J2 correction arc)
+        # first guess: the log of the previous steps extrapolated by a polynomial in k
+        # (cubic from four, quadratic from three, linear from two, constant from one)
+        if n_hist == 0 or gap <= 0.0:  # (gap 0: a J2 correction arc)
             eta = 1.0
-        elif step2 <= 0.0:
-            eta = min(1.0, step1 / gap)
         else:
-            eta = min(1.0, step1 * step1 / step2 / gap)
+            if n_hist >= 4:
+                ls = 4.0 * l1 - 6.0 * l2 + 4.0 * l3 - l4
+            elif n_hist == 3:
+                ls = 3.0 * l1 - 3.0 * l2 + l3
+            elif n_hist == 2:
+                ls = 2.0 * l1 - l2
+            else:
+                ls = l1
+            eta = min(1.0, math.exp(ls) / gap)
         lo = 0.0
         hi = 1.0
         has_hi = False
@@ -214,8 +225,14 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         if lo <= 0.0:
             return THRUST_LIMIT, k, m, t, t_thrust, fallbacks, n_eval
         eta = lo
-        step2 = step1
-        step1 = eta * gap
+        # history: the step whose peak would be the aim exactly, by the line through
+        # (0, 0) and the accepted arc (the peak is nearly proportional to eta)
+        if eta < 1.0 and b_peak > 0.0:
+            l4 = l3
+            l3 = l2
+            l2 = l1
+            l1 = math.log(eta * gap * target / b_peak)
+            n_hist += 1
         gap *= 1.0 - eta
         # coast through the eclipse of the intermediate orbit
         if done:

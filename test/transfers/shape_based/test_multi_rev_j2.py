@@ -36,9 +36,28 @@ def test_rotate_raan_is_a_rotation_about_the_pole():
     assert raan_rate_mee(MU_EARTH, R_EARTH, J2_EARTH, mee) == pytest.approx(raan_rate(kep), rel=1e-12)
 
 
-# J2 off: the numbers validated before J2 existed (docs/shape_based.md), to the last digit
+# J2 off: the validated numbers (docs/shape_based.md), to the last digit
 # (LEO -> 5.6108 DU, 100 kg, Isp 3500 s, 50 nodes, forward, no eclipses).
-VALIDATED = [(10.0, 14.01134448101223, 108748.49221130472, 5)]
+# Re-pinned when the eta solve's first guess became a cubic extrapolation (was
+# 14.01134448101223 kg / 108748.49221130472 s): the accepted eta moved within the
+# 1e-4 thrust band; the change (5e-10 / 1e-8 relative) is 4000 times smaller than
+# the band's own effect (CONVERGED below: 1.8e-6 / 4.7e-5 relative).
+VALIDATED = [(10.0, 14.011344474291562, 108748.49325666243, 5)]
+# the same transfer with the eta solve converged (eta_rtol 1e-10): independent of
+# the solve's iteration path (the geometric first guess gave 14.011319560030103 kg,
+# 108753.58442677099 s)
+CONVERGED = (10.0, 14.011319560030202, 108753.58442675737, 5)
+
+
+def test_converged_eta_solve_is_independent_of_the_iteration_path():
+    thrust, prop, tof, nrev = CONVERGED
+    leg = multi_rev(MU_EARTH, LEO, GEO_PRINTED, 3500.0, 100.0, thrust, JD0, eclipse=False, eta_rtol=1e-10)
+    assert leg.propellant[0] == pytest.approx(prop, rel=1e-12)
+    assert leg.duration[0] == pytest.approx(tof, rel=1e-11)
+    assert leg.extras["n_rev"][0] == nrev
+    # the default 1e-4 band moves the figures by much less than 1e-4
+    vprop, vtof = VALIDATED[0][1:3]
+    assert vprop == pytest.approx(prop, rel=1e-5) and vtof == pytest.approx(tof, rel=1e-4)
 
 
 @pytest.mark.parametrize("thrust,prop,tof,nrev", VALIDATED)
