@@ -14,6 +14,9 @@ Used by the tests on every plan they produce, and usable on any received plan@1.
   at the start epoch for sun-synchronous targets; docs/routing.md);
 * totals: the plan's propellant and duration equal the sums over its legs.
 
+A plan that releases n of the manifest's N satellites (seed 000 §5.3.2) carries only
+those n: its initial mass is the manifest's minus the satellites it does not release.
+
 Tolerances (:data:`TOLERANCES`) account for the millisecond rounding of ISO epochs.
 """
 from __future__ import annotations
@@ -43,8 +46,11 @@ def check_plan(plan: Plan, manifest: Manifest, tol: dict = None) -> List[str]:
     jd0 = manifest.start_jd
     by_id = {s.id: s for s in manifest.satellites}
     v = manifest.vehicle
-    mass = manifest.initial_mass
-    aboard = manifest.payload_mass
+    # n of N (seed 000 §5.3.2): only the satellites a plan releases are carried
+    carried = sum(by_id[r.satellite_id].mass for r in plan.releases if r.satellite_id in by_id)
+    mass = manifest.initial_mass - (manifest.payload_mass - carried)
+    aboard = carried
+    initial = mass
     if sorted(plan.order) != sorted(r.satellite_id for r in plan.releases):
         out.append("order and releases name different satellites")
     prop_sum = 0.0
@@ -92,9 +98,7 @@ def check_plan(plan: Plan, manifest: Manifest, tol: dict = None) -> List[str]:
         t_end += plan.disposal.duration
         if plan.feasible and mass < v.dry_mass - tol["mass"]:
             out.append(f"disposal: vehicle mass {mass:.6g} kg below dry mass {v.dry_mass:.6g} kg")
-    expected_final = manifest.initial_mass - prop_sum - sum(by_id[r.satellite_id].mass
-                                                            for r in plan.releases
-                                                            if r.satellite_id in by_id)
+    expected_final = initial - prop_sum - carried
     if abs(mass - expected_final) > tol["mass"]:
         out.append(f"final mass {mass:.9g} kg != initial - propellant - payload {expected_final:.9g} kg")
     if abs(plan.propellant - prop_sum) > tol["mass"]:

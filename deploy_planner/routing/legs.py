@@ -22,33 +22,46 @@ J2_DRIFT   RAAN differs: two-leg J2-exploiting transfer (seed 000 §3.2/§4.2)
 RENDEZVOUS Lambert arriving at the target body itself (heliocentric GTOC5)
 ========== ===============================================================
 
-The low-thrust kernels are the *analytical* fidelity (seed 000 §4.2 strategy
-with Edelbaum a+i legs and Pollard's eccentricity term instead of the
-shape-based arcs), see docs/routing.md "Low-thrust legs".
+The low-thrust kernels call :mod:`deploy_planner.transfers.low_thrust`,
+:mod:`~deploy_planner.transfers.low_thrust_j2_drift` and
+:mod:`~deploy_planner.transfers.low_thrust_phasing` at the run's fidelity
+(``LT_SHAPE_BASED`` or ``LT_ANALYTICAL``, chosen once per run), one call per leg
+position for all rows of that leg type; :func:`run_rows` splits such a call over
+threads (the kernels release the GIL). See docs/routing.md "Low-thrust legs".
 """
 import math
+import threading
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from numba import njit
 
-from ..astro.constants import G0_KM
+from ..astro.constants import DAY
 from ..astro.elements import mean_to_true, true_to_mean, wrap_2pi
 from ..astro.j2 import drift_elements, relative_raan_drift_wait, secular_rates
 from ..astro.rocket import propellant_for_dv
 from ..transfers import leg as _leg
-from ..transfers.analytical.edelbaum import edelbaum_dv
 from ..transfers.j2_drift import MAX_DRIFT_WAIT, j2_drift_kernel
 from ..transfers.lambert_leg import lambert_between_states, states_for_leg
+from ..transfers.low_thrust import estimate_low_thrust, estimate_low_thrust_one, shape_based_batch
+from ..transfers.low_thrust_j2_drift import N_OUT as N_OUT_J2D
+from ..transfers.low_thrust_j2_drift import lt_j2_drift_kernel
+from ..transfers.low_thrust_phasing import lt_phasing_batch
 from ..transfers.phasing import phasing_kernel
+from ..transfers.shape_based._multirev import N_REC
+
+_POOLS: dict = {}
+_POOL_LOCK = threading.Lock()
 
 NONE = 0
 PHASING = 1
 DIRECT = 2
 J2_DRIFT = 3
 RENDEZVOUS = 4
+SKIPPED = -1  # n of N: a satellite after the n-th of an order is not carried (no leg)
 
 KIND_NAMES = {NONE: "none", PHASING: "phasing", DIRECT: "direct", J2_DRIFT: "j2_drift",
-              RENDEZVOUS: "rendezvous"}
+              RENDEZVOUS: "rendezvous", SKIPPED: "skipped"}
 
 
 @njit(cache=True, nogil=True)
@@ -200,37 +213,52 @@ def phasing_rows(mu, a1, e1, nu_vehicle, nu_slot, m0, isp, f_bound, r_min, model
     return dv, prop, dur, n_rev, status
 
 
-@njit(cache=True, nogil=True)
-def lt_leg_dv(mu, a0, e0, i0, af, ef, i_f):
-    """Low-thrust delta-v [km/s] of an (a, i) change (Edelbaum) plus Pollard's e change.
-
-    The eccentricity term is (2/3) sqrt(mu / max(a0, af)) |asin ef - asin e0|, as in
-    :func:`deploy_planner.transfers.analytical.estimate.estimate_dv_one`.
-    """
-    dv = edelbaum_dv(math.sqrt(mu / a0), math.sqrt(mu / af), i_f - i0)
-    if e0 != ef:
-        dv += 2.0 / 3.0 * math.sqrt(mu / max(a0, af)) * abs(math.asin(ef) - math.asin(e0))
-    return dv
+#: Low-thrust fidelity codes of the route kernels (docs/routing.md, "Low-thrust legs").
+LT_ANALYTICAL = 0
+LT_SHAPE_BASED = 1
+LT_FIDELITIES = {"analytical": LT_ANALYTICAL, "shape_based": LT_SHAPE_BASED}
 
 
 @njit(cache=True, nogil=True)
-def lt_burn(m0, dv, isp, thrust):
-    """(propellant [kg], burn time [s]) of a constant-thrust burn: t = m_p Isp g0 / T."""
-    p = propellant_for_dv(m0, dv, isp)
-    return p, p * isp * G0_KM * 1000.0 / thrust
+def _lt_analytical_leg(mu, radius, j2, a0, e0, i0, raan, af, ef, i_f, m0, isp, thrust):
+    """Analytical low-thrust leg between two orbits sharing the node ``raan``:
+    :func:`~deploy_planner.transfers.low_thrust.estimate_low_thrust_one` (Edelbaum a+i
+    plus Pollard e, full thrust). Returns (dv [km/s], propellant [kg], tof [s])."""
+    k1 = np.array([a0, e0, i0, raan, 0.0, 0.0])
+    k2 = np.array([af, ef, i_f, raan, 0.0, 0.0])
+    return estimate_low_thrust_one(mu, radius, j2, k1, k2, m0, isp, thrust)
 
 
 @njit(cache=True, nogil=True)
-def lt_j2_drift_rows(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, m0, isp, thrust, r_min):
-    """Low-thrust J2-drift two-leg transfers (seed 000 §4.2), analytical fidelity.
+def _snap_arrival(mu, radius, j2, kep2_ref, dt_end, kep_reached):
+    """Target elements drifted by dt_end [s] from the reference, with the reached point's
+    argument of latitude (argp + nu of kep_reached) as its anomaly."""
+    arr = drift_elements(mu, radius, j2, kep2_ref, dt_end)
+    arr[5] = wrap_2pi(kep_reached[4] + kep_reached[5] - arr[4])
+    return arr
 
-    Leg 1 from the vehicle orbit to the circular drift orbit (a_d, i_d), a
-    wait, leg 2 to the target; each leg an Edelbaum a+i transfer (+ Pollard e)
-    flown at constant thrust, its time of flight the burn time. During a leg
-    the vehicle's node drifts at the mean of the end orbits' rates; the wait
-    includes the relative shift expected during leg 2 (eqs. 4.1a-b).
 
-    Returns dv (n, 2), prop (n, 2), dur (n, 3) [s], arrival (n, 6), status (n,).
+@njit(cache=True, nogil=True)
+def lt_j2_drift_rows(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, m0, isp, thrust, jd_start,
+                     r_min, fidelity, n_nodes, max_arcs, eta_rtol):
+    """Low-thrust J2-drift two-leg transfers (seed 000 §4.2), one per row.
+
+    kep1 (n, 6): vehicle at departure; kep2_ref (n, 6): target at the route's start
+    epoch jd_start [JD], dt_ref (n,) [s] = departure minus start; a_d [km], i_d [rad]
+    (n,); m0 (n,) [kg]; isp [s]; thrust [N]; r_min [km] (lowest drift orbit).
+
+    ``fidelity`` LT_SHAPE_BASED: :func:`~deploy_planner.transfers.low_thrust_j2_drift.
+    lt_j2_drift_kernel` (two free-node shape-based multi-rev legs with secular J2, wait
+    corrected by eqs. 4.1a-b; ``n_nodes`` per revolution, ``max_arcs``, ``eta_rtol``).
+    LT_ANALYTICAL: each leg :func:`~deploy_planner.transfers.low_thrust.estimate_low_thrust_one`
+    between orbits of equal node, flown at full thrust; the vehicle's node drifts at the
+    mean of the end orbits' rates during a leg and the wait includes the relative shift
+    expected during leg 2 (eqs. 4.1a-b).
+
+    The release elements are the target's drifted to the arrival epoch (the shape-based
+    closure is ~1e-13 rad, docs/low_thrust_strategies.md), with the reached anomaly.
+    Returns dv (n, 2) [km/s], prop (n, 2) [kg], dur (n, 3) [s] (transfer_1, drift_wait,
+    transfer_2), arrival (n, 6), status (n,), n_rev (n, 2) (0 for analytical).
     """
     n = kep1.shape[0]
     dv = np.zeros((n, 2))
@@ -238,24 +266,45 @@ def lt_j2_drift_rows(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, m0, isp, 
     dur = np.zeros((n, 3))
     arrival = np.zeros((n, 6))
     status = np.zeros(n, dtype=np.int64)
+    n_rev = np.zeros((n, 2))
+    arcs = np.empty((max_arcs if fidelity == LT_SHAPE_BASED else 1, N_REC))
+    out = np.zeros(N_OUT_J2D)
     for j in range(n):
         k1 = kep1[j]
-        k2r = kep2_ref[j]
+        k2 = drift_elements(mu, radius, j2, kep2_ref[j], dt_ref[j])  # target at departure
+        arrival[j] = k2
         if a_d[j] < r_min:
             status[j] = _leg.PERIGEE_TOO_LOW
-            arrival[j] = k2r
             continue
-        d1 = lt_leg_dv(mu, k1[0], k1[1], k1[2], a_d[j], 0.0, i_d[j])
-        p1, t1 = lt_burn(m0[j], d1, isp, thrust)
-        d2 = lt_leg_dv(mu, a_d[j], 0.0, i_d[j], k2r[0], k2r[1], k2r[2])
-        p2, t2 = lt_burn(m0[j] - p1, d2, isp, thrust)
+        if fidelity == LT_SHAPE_BASED:
+            arr = lt_j2_drift_kernel(mu, radius, j2, k1, k2, a_d[j], i_d[j], m0[j], isp, thrust,
+                                     jd_start + dt_ref[j] / DAY, n_nodes, max_arcs, eta_rtol,
+                                     arcs, out)
+            status[j] = int(out[0])
+            n_rev[j, 0] = out[9]
+            n_rev[j, 1] = out[10]
+            if status[j] != _leg.OK:
+                continue
+            dur[j, 0] = out[1]
+            dur[j, 1] = out[2]
+            dur[j, 2] = out[3]
+            prop[j, 0] = out[4]
+            prop[j, 1] = out[5]
+            dv[j, 0] = out[6]
+            dv[j, 1] = out[7]
+            arrival[j] = _snap_arrival(mu, radius, j2, kep2_ref[j],
+                                       dt_ref[j] + out[1] + out[2] + out[3], arr)
+            continue
+        d1, p1, t1 = _lt_analytical_leg(mu, radius, j2, k1[0], k1[1], k1[2], k1[3], a_d[j], 0.0,
+                                        i_d[j], m0[j], isp, thrust)
+        d2, p2, t2 = _lt_analytical_leg(mu, radius, j2, a_d[j], 0.0, i_d[j], k1[3], k2[0], k2[1],
+                                        k2[2], m0[j] - p1, isp, thrust)
         r1 = secular_rates(mu, radius, j2, k1[0], k1[1], k1[2])[0]
         rd = secular_rates(mu, radius, j2, a_d[j], 0.0, i_d[j])[0]
-        r2 = secular_rates(mu, radius, j2, k2r[0], k2r[1], k2r[2])[0]
+        r2 = secular_rates(mu, radius, j2, k2[0], k2[1], k2[2])[0]
         raan_v = k1[3] + 0.5 * (r1 + rd) * t1  # vehicle node at the end of leg 1
         shift_v = 0.5 * (rd + r2) * t2  # Delta Omega_t,1 of eq. 4.1a
-        k2_at_1 = drift_elements(mu, radius, j2, k2r, dt_ref[j] + t1)
-        tw = relative_raan_drift_wait(raan_v + shift_v, k2_at_1[3] + r2 * t2, rd, r2)
+        tw = relative_raan_drift_wait(raan_v + shift_v, k2[3] + r2 * (t1 + t2), rd, r2)
         dv[j, 0] = d1
         dv[j, 1] = d2
         prop[j, 0] = p1
@@ -264,32 +313,95 @@ def lt_j2_drift_rows(mu, radius, j2, kep1, kep2_ref, dt_ref, a_d, i_d, m0, isp, 
         dur[j, 2] = t2
         if not tw <= MAX_DRIFT_WAIT:
             status[j] = _leg.NO_RAAN_DRIFT
-            arrival[j] = k2r
             continue
         dur[j, 1] = tw
-        arrival[j] = drift_elements(mu, radius, j2, k2r, dt_ref[j] + t1 + tw + t2)
-    return dv, prop, dur, arrival, status
+        arrival[j] = drift_elements(mu, radius, j2, kep2_ref[j], dt_ref[j] + t1 + tw + t2)
+    return dv, prop, dur, arrival, status, n_rev
 
 
 @njit(cache=True, nogil=True)
-def lt_direct_rows(mu, radius, j2, kep1, kep2_ref, dt_ref, m0, isp, thrust):
-    """One low-thrust Edelbaum (+ Pollard e) transfer per row, target drifted to arrival.
+def lt_direct_rows(mu, radius, j2, kep1, kep2_ref, dt_ref, m0, isp, thrust, jd_start, fidelity,
+                   n_nodes, max_arcs, eta_rtol):
+    """One low-thrust transfer per row onto the target (same node within the RAAN tolerance).
 
-    Returns dv (n,), prop (n,), tof (n,) [s], arrival (n, 6), status (n,).
+    Shape-based: :func:`~deploy_planner.transfers.low_thrust.shape_based_batch` (forward
+    multi-rev, free end, secular J2 on, so the node gap left is closed against the drifting
+    target). Analytical: :func:`~deploy_planner.transfers.low_thrust.estimate_low_thrust`
+    (Edelbaum with the whole plane angle + Pollard, full thrust). The release elements
+    are the target's drifted to the arrival epoch with the reached anomaly.
+    Returns dv (n,), prop (n,), tof (n,) [s], arrival (n, 6), status (n,), n_rev (n,).
     """
     n = kep1.shape[0]
-    dv = np.zeros(n)
-    prop = np.zeros(n)
-    tof = np.zeros(n)
-    arrival = np.zeros((n, 6))
-    status = np.zeros(n, dtype=np.int64)
+    k2 = np.empty((n, 6))
     for j in range(n):
-        k1 = kep1[j]
-        k2r = kep2_ref[j]
-        d = lt_leg_dv(mu, k1[0], k1[1], k1[2], k2r[0], k2r[1], k2r[2])
-        p, t = lt_burn(m0[j], d, isp, thrust)
-        dv[j] = d
-        prop[j] = p
-        tof[j] = t
-        arrival[j] = drift_elements(mu, radius, j2, k2r, dt_ref[j] + t)
-    return dv, prop, tof, arrival, status
+        k2[j] = drift_elements(mu, radius, j2, kep2_ref[j], dt_ref[j])
+    arrival = np.zeros((n, 6))
+    n_rev = np.zeros(n)
+    status = np.zeros(n, dtype=np.int64)
+    if fidelity == LT_SHAPE_BASED:
+        out, reached = shape_based_batch(mu, radius, j2, kep1, k2, m0, isp, thrust, jd_start,
+                                         n_nodes, False, j2 > 0.0, max_arcs, eta_rtol)
+        dv = out[:, 1].copy()
+        prop = out[:, 2].copy()
+        tof = out[:, 3].copy()
+        for j in range(n):
+            status[j] = int(out[j, 0])
+            n_rev[j] = out[j, 4]
+            if status[j] == _leg.OK:
+                arrival[j] = _snap_arrival(mu, radius, j2, kep2_ref[j], dt_ref[j] + tof[j],
+                                           reached[j])
+            else:
+                arrival[j] = k2[j]
+        return dv, prop, tof, arrival, status, n_rev
+    dv, prop, tof = estimate_low_thrust(mu, radius, j2, kep1, k2, m0, isp, thrust)
+    for j in range(n):
+        arrival[j] = drift_elements(mu, radius, j2, kep2_ref[j], dt_ref[j] + tof[j])
+        if not np.isfinite(dv[j]):
+            status[j] = _leg.BAD_INPUT
+    return dv, prop, tof, arrival, status, n_rev
+
+
+@njit(cache=True, nogil=True)
+def lt_phasing_rows(mu, a1, e1, nu_vehicle, nu_slot, m0, isp, f_bound, r_min, model, gl):
+    """Low-thrust phasing per row (seed 000 §4.3): :func:`~deploy_planner.transfers.
+    low_thrust_phasing.lt_phasing_batch` with gravity loss ``gl`` [%] (nan: measured per
+    manoeuvre by the shape-based arc, eq. 4.2; 0: the impulsive manoeuvre).
+    Returns as :func:`phasing_rows`: dv (n, 2), prop (n,), duration (n,) [s], n_rev (n,),
+    status (n,)."""
+    dv, prop, dur, n_rev, _, _, _, status = lt_phasing_batch(mu, a1, e1, nu_vehicle, nu_slot, m0,
+                                                             isp, f_bound, r_min, model, 0, gl,
+                                                             0.0)
+    total = np.empty(a1.shape[0])
+    for j in range(a1.shape[0]):
+        total[j] = dur[j, 0] + dur[j, 1] + dur[j, 2] + dur[j, 3]
+    return dv, prop, total, n_rev.astype(np.float64), status
+
+
+def _pool(workers: int) -> ThreadPoolExecutor:
+    with _POOL_LOCK:
+        pool = _POOLS.get(workers)
+        if pool is None:
+            pool = _POOLS[workers] = ThreadPoolExecutor(workers, thread_name_prefix="route-legs")
+        return pool
+
+
+def run_rows(fn, row_args, scalar_args, workers: int = 1, min_rows: int = 2):
+    """``fn(*head, *arrays, *scalar_args)`` for a population, split over ``workers`` threads.
+
+    ``fn`` is a nogil numba rows kernel; ``row_args = (head, arrays)``: ``head`` the
+    leading scalar arguments (body constants), ``arrays`` the per-row arrays (rows
+    along axis 0), then ``scalar_args``. With ``workers > 1`` and at least
+    ``min_rows`` rows the rows are cut into ``workers`` contiguous chunks run on a
+    shared thread pool, and every output is concatenated along axis 0: rows are
+    independent, so the result is bit-identical to one call (tested).
+    """
+    head, arrays = row_args
+    n = arrays[0].shape[0] if arrays else 0
+    if workers <= 1 or n < max(2, min_rows):
+        return fn(*head, *arrays, *scalar_args)
+    chunks = [c for c in np.array_split(np.arange(n), min(workers, n)) if c.size]
+    pool = _pool(workers)
+    futs = [pool.submit(fn, *head, *[np.ascontiguousarray(a[c]) for a in arrays], *scalar_args)
+            for c in chunks]
+    parts = [f.result() for f in futs]
+    return tuple(np.concatenate([p[q] for p in parts], axis=0) for q in range(len(parts[0])))

@@ -91,6 +91,9 @@ def _leg_from_record(model: RouteModel, rec: np.ndarray) -> Leg:
         variables["i_d"] = float(np.degrees(rec[REC["i_d"]]))
     if rec[REC["n_rev"]] > 0:
         variables["n_rev"] = int(rec[REC["n_rev"]])
+    for name in ("n_rev_1", "n_rev_2"):  # shape-based low-thrust legs: revolutions per part
+        if rec[REC[name]] > 0:
+            variables[name] = int(rec[REC[name]])
     prop = float(rec[REC["prop_1"]] + rec[REC["prop_2"]] + rec[REC["prop_phasing"]])
     dv = [float(rec[REC["dv_1"]]), float(rec[REC["dv_2"]]), float(rec[REC["dv_phasing"]])]
     return Leg(kind=kind, propellant=prop, durations={k: float(v) for k, v in durations.items()},
@@ -111,7 +114,7 @@ def build_plans(model: RouteModel, orders: np.ndarray, leg_vars: np.ndarray) -> 
     body = model.body
     for p in range(n):
         releases = []
-        for q in range(model.N):
+        for q in range(model.n_release):
             rec = recs[p, q]
             arrival = Orbit.from_kep(rec[REC["a"]:REC["nu"] + 1], body)
             releases.append(Release(satellite_id=model.ids[int(rec[REC["sat"]])],
@@ -120,12 +123,12 @@ def build_plans(model: RouteModel, orders: np.ndarray, leg_vars: np.ndarray) -> 
                                     arrival=arrival, mass_after=float(rec[REC["mass_after_release"]])))
         disposal = None
         if model.has_disposal:
-            disposal = _leg_from_record(model, recs[p, model.N])
+            disposal = _leg_from_record(model, recs[p, model.N])  # after the n_release-th release
         viol = [f"{nm}: exceeded by {v:.6g}" for nm, v in zip(names, V[p]) if v > 1e-9]
         st = int(S[p, model.layout.STATUS])
         if st != 0:
             viol.append(f"transfer failed: {STATUS_NAMES.get(st, st)}")
-        plans.append(Plan(order=[model.ids[int(x)] for x in orders[p]], releases=releases,
+        plans.append(Plan(order=[model.ids[int(x)] for x in orders[p, :model.n_release]], releases=releases,
                           propellant=float(T[p, 0]), duration=float(T[p, 1]),
                           feasible=not viol, violations=viol, disposal=disposal))
     return plans

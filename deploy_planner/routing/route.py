@@ -21,6 +21,7 @@ the secular J2 rates to every epoch of use (seed 000 §2.1.3, eq. 2.3).
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Dict, Optional, Sequence, Tuple
 
@@ -30,8 +31,13 @@ from ..astro.constants import DAY, DEG
 from ..model import Constraints, Manifest, ModelError
 from ..transfers import leg as _leg
 from ..transfers.phasing import MODELS as PHASING_MODELS
+from ..transfers.shape_based._multirev import ETA_RTOL
 from . import legs as L
 from .penalties import violation
+
+#: Shape-based work-array length (arcs per leg) and peak-thrust tolerance used by routing.
+LT_MAX_ARCS = 20000
+LT_ETA_RTOL = ETA_RTOL
 
 #: Leg variables a route can carry, with their interface units.
 LEG_VARIABLES = ("a_d", "i_d", "tof1", "tof2", "sweep", "coast", "launch")
@@ -42,7 +48,7 @@ LEG_UNITS = {"a_d": "DU", "i_d": "deg", "tof1": "period|day", "tof2": "period|da
 REC_FIELDS = ("kind", "status", "sat", "t_start", "coast", "transfer_1", "drift_wait", "transfer_2",
               "phasing", "prop_1", "prop_2", "prop_phasing", "dv_1", "dv_2", "dv_phasing",
               "a_d", "i_d", "n_rev", "mass_before_release", "mass_after_release", "released_mass",
-              "t_release", "a", "e", "i", "raan", "argp", "nu")
+              "t_release", "a", "e", "i", "raan", "argp", "nu", "n_rev_1", "n_rev_2")
 REC = {name: k for k, name in enumerate(REC_FIELDS)}
 
 
@@ -60,6 +66,17 @@ class RouteSettings:
     start_on_first_orbit: the vehicle starts on the orbit of the first satellite it
     releases, whichever that is (seed 001 §2.1); the manifest's start orbit is then unused.
     same_orbit_tol: relative tolerance of "same orbit" on a, e and absolute [deg] on i, RAAN.
+    lt_fidelity: low-thrust leg model, "shape_based" (default, as seed 000 ch. 4-5) or
+    "analytical" (``optimiser.low_thrust.fidelity``); lt_n_nodes: shape nodes per
+    revolution (``low_thrust.n_nodes``, default 50); lt_gravity_loss_pct: gravity loss [%]
+    of low-thrust phasing (``low_thrust.gravity_loss_pct``; None: measured per manoeuvre
+    when shape-based, 0 when analytical).
+    workers: threads over which a population's shape-based legs are split
+    (``optimiser.workers``; default: the machine's cores, at most 8).
+    n_release: how many of the N satellites a route releases (``optimiser.n_release``,
+    seed 000 §5.3.2 "n of N"; default N). The satellites after the first n_release of an
+    order are not carried: their legs are no-ops. Needs equal satellite masses (the start
+    mass would otherwise depend on the subset chosen).
     """
 
     leg_bounds: Dict[str, Tuple[float, float]] = field(default_factory=dict)
@@ -71,6 +88,11 @@ class RouteSettings:
     r_min_km: Optional[float] = None
     same_orbit_tol: float = 1e-6
     start_on_first_orbit: bool = False
+    lt_fidelity: str = "shape_based"
+    lt_n_nodes: int = 50
+    lt_gravity_loss_pct: Optional[float] = None
+    workers: int = field(default_factory=lambda: max(1, min(8, os.cpu_count() or 1)))
+    n_release: Optional[int] = None
 
     @classmethod
     def from_optimiser(cls, opt: dict) -> "RouteSettings":
@@ -93,13 +115,37 @@ class RouteSettings:
         model = ph.get("model")
         if model is not None and model not in PHASING_MODELS:
             raise ModelError("optimiser.phasing.model", f"must be one of {sorted(PHASING_MODELS)}")
+        lt = dict(opt.get("low_thrust", {}) or {})
+        fidelity = str(lt.get("fidelity", "shape_based"))
+        if fidelity not in L.LT_FIDELITIES:
+            raise ModelError("optimiser.low_thrust.fidelity", f"must be one of {sorted(L.LT_FIDELITIES)}")
+        n_nodes = int(lt.get("n_nodes", 50))
+        if n_nodes < 8:
+            raise ModelError("optimiser.low_thrust.n_nodes", "need at least 8 nodes per revolution")
+        gl = lt.get("gravity_loss_pct")
+        if gl is not None and not (math.isfinite(float(gl)) and float(gl) >= 0.0):
+            raise ModelError("optimiser.low_thrust.gravity_loss_pct", "need a finite value >= 0")
+        extra = {}
+        if "workers" in opt:
+            w = int(opt["workers"])
+            if w < 1:
+                raise ModelError("optimiser.workers", "need at least 1")
+            extra["workers"] = w
+        n_release = opt.get("n_release")
+        if n_release is not None:
+            n_release = int(n_release)
+            if n_release < 1:
+                raise ModelError("optimiser.n_release", "need at least 1 satellite")
         return cls(leg_bounds=bounds, tof_unit=tof_unit, exploit_j2=bool(opt.get("exploit_j2", True)),
                    raan_tol_deg=float(opt.get("raan_tol_deg", 0.1)),
                    phasing_f_bound=None if ph.get("f_bound") is None else float(ph["f_bound"]),
                    phasing_model=model,
                    r_min_km=None if opt.get("r_min_km") is None else float(opt["r_min_km"]),
                    same_orbit_tol=float(opt.get("same_orbit_tol", 1e-6)),
-                   start_on_first_orbit=bool(opt.get("start_on_first_orbit", False)))
+                   start_on_first_orbit=bool(opt.get("start_on_first_orbit", False)),
+                   lt_fidelity=fidelity, lt_n_nodes=n_nodes,
+                   lt_gravity_loss_pct=None if gl is None else float(gl), n_release=n_release,
+                   **extra)
 
 
 class StateLayout:
@@ -142,6 +188,13 @@ class RouteModel:
         self.dry_mass = v.dry_mass
         self.loaded_propellant = v.propellant
         self.m0 = manifest.initial_mass
+        s0 = self.settings
+        self.lt_fidelity = L.LT_FIDELITIES[s0.lt_fidelity]
+        if s0.lt_gravity_loss_pct is not None:
+            self.lt_gl = s0.lt_gravity_loss_pct
+        else:
+            self.lt_gl = math.nan if self.lt_fidelity == L.LT_SHAPE_BASED else 0.0
+        self.workers = s0.workers
         self.rendezvous = manifest.strategy == "rendezvous"
         if manifest.strategy not in ("auto", "rendezvous"):
             raise ModelError("strategy", "must be 'auto' or 'rendezvous'")
@@ -161,6 +214,16 @@ class RouteModel:
         # targets at the start epoch (LTAN -> RAAN at the start epoch, then J2 drift)
         self.K = np.array([o.to_kep(body, self.jd0) for o in orbits], dtype=float).reshape(-1, 6)
         self.sat_mass = np.array([x.mass for x in sats] + ([0.0] if self.has_disposal else []))
+        self.n_release = self.N if s.n_release is None else s.n_release
+        if self.n_release > self.N:
+            raise ModelError("optimiser.n_release", f"more than the {self.N} satellites of the manifest")
+        if self.n_release < self.N:
+            masses = self.sat_mass[:self.N]
+            if np.ptp(masses) > 1e-9 * max(1.0, masses.max()):
+                raise ModelError("optimiser.n_release", "n of N needs equal satellite masses (the start "
+                                 "mass would depend on the subset chosen)")
+            # only the n satellites released are carried (seed 000 §5.3.2: M_v for n satellites)
+            self.m0 = manifest.initial_mass - (self.N - self.n_release) * float(masses[0])
         self.slot = np.array([np.nan if x.slot is None else x.slot * DEG for x in sats]
                              + ([np.nan] if self.has_disposal else []))
         self.group, self.group_kep = self._groups(self.K)
@@ -286,13 +349,15 @@ class RouteModel:
         n, r = order_block.shape
         leg_vars = np.asarray(leg_vars, dtype=float).reshape(n, r * self.k)
         S = np.array(np.broadcast_to(states, (n, self.layout.size)), dtype=float)
+        n_before = S[:, self.layout.NREL].copy()
         recs = []
         for i in range(r):
             rec = self._leg(S, order_block[:, i], leg_vars, i, release=True)
             if record:
                 recs.append(rec)
         if self.has_disposal:
-            done = S[:, self.layout.NREL] >= self.N
+            # the disposal leg follows the block that completes the route (n_release releases)
+            done = (S[:, self.layout.NREL] >= self.n_release) & (n_before < self.n_release)
             if done.any():
                 idx = np.flatnonzero(done)
                 grid = self.disposal_grid()
@@ -319,6 +384,8 @@ class RouteModel:
         n = S.shape[0]
         rec = np.zeros((n, len(REC_FIELDS)))
         rows = np.arange(n)
+        skip = S[:, ly.NREL] >= self.n_release if release else np.zeros(n, dtype=bool)
+        kept = S[skip].copy() if skip.any() else None
         first = S[:, ly.NREL] == 0
         coast = np.where(first, self._var(leg_vars, i, "launch"), self._var(leg_vars, i, "coast")) * DAY
         coast = np.maximum(coast, 0.0)
@@ -337,7 +404,7 @@ class RouteModel:
             gv[f] = gt[f]
         ref_lat = S[:, ly.REF_LAT][rows, gt]
         ref_t = S[:, ly.REF_T][rows, gt]
-        need_slot = ~np.isnan(self.slot[j]) & ~np.isnan(ref_lat)
+        need_slot = ~np.isnan(self.slot[j]) & ~np.isnan(ref_lat) & ~skip
         same = gv == gt
         kind = np.where(same, np.where(need_slot, L.PHASING, L.NONE), L.DIRECT)
         if self.rendezvous:
@@ -345,6 +412,7 @@ class RouteModel:
         elif self.settings.exploit_j2 and J2 > 0.0:
             dr = np.abs(_wrap_pi(kv[:, 3] - kt_dep[:, 3]))
             kind[(~same) & (dr > self.settings.raan_tol_deg * DEG)] = L.J2_DRIFT
+        kind[skip] = L.NONE  # n of N: satellites after the n-th are not carried, no leg
         status = np.zeros(n, dtype=np.int64)
         arrival = kt_dep.copy()
         t_arr = t_dep.copy()
@@ -366,9 +434,14 @@ class RouteModel:
         idx = np.flatnonzero(kind == L.J2_DRIFT)
         if idx.size:
             if self.low_thrust:
-                d, p, du, arr, st = L.lt_j2_drift_rows(mu, R, J2, kv[idx], Kj[idx], t_dep[idx], a_d[idx],
-                                                       i_d[idx], m[idx], self.isp, self.thrust, self.r_min)
+                d, p, du, arr, st, nr = L.run_rows(
+                    L.lt_j2_drift_rows, ((mu, R, J2), (kv[idx], Kj[idx], t_dep[idx], a_d[idx], i_d[idx],
+                                                      m[idx])),
+                    (self.isp, self.thrust, self.jd0, self.r_min, self.lt_fidelity, self.settings.lt_n_nodes,
+                     LT_MAX_ARCS, LT_ETA_RTOL), self.workers)
                 dv1[idx], dv2[idx] = d[:, 0], d[:, 1]
+                rec[idx, REC["n_rev_1"]] = nr[:, 0]
+                rec[idx, REC["n_rev_2"]] = nr[:, 1]
             else:
                 d, p, du, arr, st = L.j2_drift_rows(mu, R, J2, kv[idx], Kj[idx], t_dep[idx], a_d[idx],
                                                     i_d[idx], u1[idx], u2[idx], in_days, m[idx],
@@ -385,9 +458,12 @@ class RouteModel:
             if not idx.size:
                 continue
             if self.low_thrust:
-                d, p, tof, arr, st = L.lt_direct_rows(mu, R, J2, kv[idx], Kj[idx], t_dep[idx], m[idx],
-                                                      self.isp, self.thrust)
+                d, p, tof, arr, st, nr = L.run_rows(
+                    L.lt_direct_rows, ((mu, R, J2), (kv[idx], Kj[idx], t_dep[idx], m[idx])),
+                    (self.isp, self.thrust, self.jd0, self.lt_fidelity, self.settings.lt_n_nodes,
+                     LT_MAX_ARCS, LT_ETA_RTOL), self.workers)
                 dv1[idx] = d
+                rec[idx, REC["n_rev_1"]] = nr
             else:
                 d, p, tof, arr, st = L.lambert_rows(mu, R, J2, kv[idx], Kj[idx], t_dep[idx], u1[idx],
                                                     sweep[idx], in_days, m[idx], self.isp, self.r_min,
@@ -409,9 +485,15 @@ class RouteModel:
             kph = np.ascontiguousarray(kph)
             slot_lat = ref_lat[ph] + self.slot[j[ph]]  # the slot's mean argument of latitude at ref_t
             nu_slot = L.slot_true_anomaly_rows(mu, R, J2, kph, slot_lat, t_arr[ph] - ref_t[ph])
-            d, p, du, nrev, st = L.phasing_rows(mu, kph[:, 0], kph[:, 1], kph[:, 5].copy(), nu_slot,
-                                                m_arr[ph], self.isp, self.f_bound, self.r_min,
-                                                self.phasing_model)
+            if self.low_thrust:  # seed 000 §4.3: impulsive phasing with the gravity loss of eq. 4.2
+                d, p, du, nrev, st = L.lt_phasing_rows(mu, kph[:, 0].copy(), kph[:, 1].copy(),
+                                                       kph[:, 5].copy(), nu_slot, m_arr[ph], self.isp,
+                                                       self.f_bound, self.r_min, self.phasing_model,
+                                                       self.lt_gl)
+            else:
+                d, p, du, nrev, st = L.phasing_rows(mu, kph[:, 0], kph[:, 1], kph[:, 5].copy(), nu_slot,
+                                                    m_arr[ph], self.isp, self.f_bound, self.r_min,
+                                                    self.phasing_model)
             ph_prop[ph], ph_dur[ph], ph_dv[ph] = p, du, d[:, 0] + d[:, 1]
             rec[ph, REC["n_rev"]] = nrev
             status[ph] = np.where(status[ph] != _leg.OK, status[ph], st)
@@ -453,6 +535,11 @@ class RouteModel:
                           ("t_release", t_arr)):
             rec[:, REC[name]] = val
         rec[:, REC["a"]:REC["nu"] + 1] = arrival
+        if kept is not None:  # rows past n_release: state untouched, record marked SKIPPED
+            S[skip] = kept
+            rec[skip] = np.nan
+            rec[skip, REC["kind"]] = L.SKIPPED
+            rec[skip, REC["sat"]] = j[skip]
         return rec
 
     # -- objectives --------------------------------------------------------------------

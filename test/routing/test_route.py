@@ -178,10 +178,11 @@ def test_constraints_penalise_and_mark_infeasible():
     assert_consistent(plans, man)
 
 
-def test_low_thrust_route_consistent_and_mass_never_below_dry():
+@pytest.mark.parametrize("fidelity", ["analytical", "shape_based"])
+def test_low_thrust_route_consistent_and_mass_never_below_dry(fidelity):
     man = leo_manifest(4, propulsion="low_thrust")
     legs = {"a_d": [1.0314, 1.3], "i_d": [66.0, 68.0]}
-    model = RouteModel(man, constraints(legs))
+    model = RouteModel(man, constraints(legs, opt={"low_thrust": {"fidelity": fidelity}}))
     assert model.free == ["a_d", "i_d"]
     rng = np.random.default_rng(1)
     X = model.leg_lower + rng.random((20, 4, 2)) * (model.leg_upper - model.leg_lower)
@@ -189,10 +190,77 @@ def test_low_thrust_route_consistent_and_mass_never_below_dry():
     plans = build_plans(model, orders, X.reshape(20, -1))
     assert all(r.leg.kind == "low_thrust_j2_drift" for p in plans for r in p.releases)
     assert_consistent(plans, man)
-    # low thrust: the burn time is the propellant over the mass flow
-    r = plans[0].releases[0]
     mdot = man.vehicle.total_thrust / (man.vehicle.isp * 9.80665)
-    assert r.leg.durations["transfer_1"] * DAY == pytest.approx(r.leg.variables["prop_1"] / mdot, rel=1e-9)
+    for p in plans:
+        for r in p.releases:
+            burn = r.leg.variables["prop_1"] / mdot
+            if fidelity == "analytical":  # full thrust all the time: TOF = m_p / mdot
+                assert r.leg.durations["transfer_1"] * DAY == pytest.approx(burn, rel=1e-9)
+                assert "n_rev_1" not in r.leg.variables
+            else:  # shape-based arcs saturate the thrust only at their peak (docs L10)
+                assert r.leg.durations["transfer_1"] * DAY > 1.05 * burn
+                assert r.leg.variables["n_rev_1"] >= 1 and r.leg.variables["n_rev_2"] >= 1
+
+
+def test_low_thrust_fidelities_differ_but_agree_in_magnitude():
+    """Same routes at both fidelities: different models (not a silent fallback), propellant
+    within a factor 1.5 (docs/low_thrust_strategies.md measures -7 %..+4 % per leg)."""
+    man = leo_manifest(3, propulsion="low_thrust")
+    legs = {"a_d": [1.08, 1.2], "i_d": [66.0, 66.0]}
+    rng = np.random.default_rng(4)
+    orders = np.array([rng.permutation(3) for _ in range(6)])
+    X = (1.08 + 0.12 * rng.random((6, 3, 1))).reshape(6, -1)
+    T = {}
+    for fid in ("analytical", "shape_based"):
+        m = RouteModel(man, constraints(legs, opt={"low_thrust": {"fidelity": fid}}))
+        T[fid] = m.totals(m.advance(m.initial_state(), orders, X)[0])
+    assert np.all(T["analytical"][:, 0] != T["shape_based"][:, 0])
+    ratio = T["shape_based"][:, 0] / T["analytical"][:, 0]
+    assert np.all((ratio > 1 / 1.5) & (ratio < 1.5))
+
+
+def test_low_thrust_settings_validated():
+    man = leo_manifest(2, propulsion="low_thrust")
+    with pytest.raises(ValueError):
+        RouteModel(man, constraints(opt={"low_thrust": {"fidelity": "numerical"}}))
+    with pytest.raises(ValueError):
+        RouteModel(man, constraints(opt={"low_thrust": {"n_nodes": 3}}))
+    with pytest.raises(ValueError):
+        RouteModel(man, constraints(opt={"workers": 0}))
+    m = RouteModel(man, constraints(opt={"low_thrust": {"fidelity": "analytical"}, "workers": 3}))
+    assert m.lt_fidelity == L.LT_ANALYTICAL and m.workers == 3 and m.lt_gl == 0.0
+    assert math.isnan(RouteModel(man, constraints()).lt_gl)  # shape-based: GL measured
+
+
+def test_n_of_n_releases_only_the_first_n_and_skips_the_rest():
+    man = leo_manifest(4, disposal=True)
+    sats = [Satellite(s.id, 5.0, s.orbit) for s in man.satellites]
+    man = Manifest(id="nn", vehicle=man.vehicle, start_orbit=man.start_orbit, start_epoch=EPOCH,
+                   satellites=sats, disposal_orbit=man.disposal_orbit)
+    full = RouteModel(man, constraints())
+    part = RouteModel(man, constraints(opt={"n_release": 2}))
+    assert part.m0 == pytest.approx(full.m0 - 10.0)
+    order = np.array([[2, 0, 1, 3], [2, 0, 3, 1]])
+    S, rec = part.advance(part.initial_state(), order, np.zeros((2, 0)), record=True)
+    np.testing.assert_array_equal(S[0], S[1])  # what follows the 2nd release does not matter
+    assert [int(k) for k in rec[0, :, REC["kind"]]][2:4] == [L.SKIPPED, L.SKIPPED]
+    # a 2-satellite manifest of the chosen pair gives the same totals
+    two = Manifest(id="two", vehicle=man.vehicle, start_orbit=man.start_orbit, start_epoch=EPOCH,
+                   satellites=[sats[2], sats[0]], disposal_orbit=man.disposal_orbit)
+    ref = RouteModel(two, constraints())
+    S2, _ = ref.advance(ref.initial_state(), [[0, 1]], np.zeros((1, 0)))
+    np.testing.assert_allclose(part.totals(S[:1]), ref.totals(S2), rtol=1e-12)
+    # blockwise: the disposal is added once, in the block that completes the n releases
+    S_a, _ = part.advance(part.initial_state(), order[:1, :2], np.zeros((1, 0)))
+    S_b, _ = part.advance(S_a[0], order[:1, 2:], np.zeros((1, 0)))
+    np.testing.assert_allclose(S_b, S[:1], rtol=1e-12)
+    plans = build_plans(part, order[:1], np.zeros((1, 0)))
+    assert plans[0].order == ["s2", "s0"] and len(plans[0].releases) == 2
+    assert plans[0].disposal is not None
+    assert_consistent(plans, man)
+    unequal = leo_manifest(4)
+    with pytest.raises(ValueError):
+        RouteModel(unequal, constraints(opt={"n_release": 2}))
 
 
 def test_consistency_checker_detects_errors():
