@@ -34,6 +34,13 @@ def orbit_point(theta, orb):
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def orbit_point_sc(sw, cw, orb):
     """orbit_point from sin and cos of w = theta - node (the grid loop rotates them)."""
+    g0, isq, d1, d2, d3, s0, s1, s2, s3 = orbit_core(sw, cw, orb)
+    return math.atan(g0), d1, d2, d3, s0, s1, s2, s3
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def orbit_core(sw, cw, orb):
+    """(tan delta, 1 / sqrt(E), then the derivatives of delta and s of orbit_point) at w."""
     p = orb[0]
     ff = orb[1]
     gg = orb[2]
@@ -48,7 +55,6 @@ def orbit_point_sc(sw, cw, orb):
     idd = ca * ca * ie0
     dd1 = 2.0 * g0 * g1
     dd2 = 2.0 * (g1 * g1 - g0 * g0)
-    d0 = math.atan(g0)
     d1 = g1 * idd
     d2 = (-g0 - dd1 * d1) * idd
     d3 = (-g1 - dd2 * d1 - 2.0 * dd1 * d2) * idd
@@ -74,4 +80,4 @@ def orbit_point_sc(sw, cw, orb):
     s1 = -s0 * q1 * iq
     s2 = s0 * iq * (2.0 * q1 * q1 * iq - q2)
     s3 = s0 * iq * (-6.0 * q1 * q1 * q1 * iq * iq + 6.0 * q1 * q2 * iq - q3)
-    return d0, d1, d2, d3, s0, s1, s2, s3
+    return g0, isq, d1, d2, d3, s0, s1, s2, s3

@@ -20,7 +20,8 @@ import math
 from numba import njit
 
 from ._chi import chi8
-from ._orbit import orbit_point_sc
+from ._orbit import orbit_core
+from ._series import atan_small, sin_cos_small
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -39,8 +40,21 @@ def shape_geometry(x, psi, o1, o2, a_s):
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     """shape_geometry with sin and cos of theta = psi x given (sth, cth)."""
-    a0, a1, a2, a3, b0, b1, b2, b3 = orbit_point_sc(sth * o1[6] - cth * o1[7], cth * o1[6] + sth * o1[7], o1)
-    e0, e1, e2, e3, f0, f1, f2, f3 = orbit_point_sc(sth * o2[6] - cth * o2[7], cth * o2[6] + sth * o2[7], o2)
+    return _geometry(x, sth, cth, psi, o1, o2, a_s, False)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _geometry(x, sth, cth, psi, o1, o2, a_s, small):
+    """shape_geometry_sc; small (a constant after inlining): atan, sin and cos of the
+    declinations by the call-free series of _series (all |delta| <= SMALL_ANGLE)."""
+    g1, _, a1, a2, a3, b0, b1, b2, b3 = orbit_core(sth * o1[6] - cth * o1[7], cth * o1[6] + sth * o1[7], o1)
+    g2, _, e1, e2, e3, f0, f1, f2, f3 = orbit_core(sth * o2[6] - cth * o2[7], cth * o2[6] + sth * o2[7], o2)
+    if small:
+        a0 = atan_small(g1)
+        e0 = atan_small(g2)
+    else:
+        a0 = math.atan(g1)
+        e0 = math.atan(g2)
     c0, c1, c2, c3 = chi8(x, a_s)
     p2 = psi * psi
     p3 = p2 * psi
@@ -69,8 +83,11 @@ def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     s2 = b2 + c0 * ds2 + 2.0 * c1 * ds1 + c2 * ds0
     s3 = b3 + c0 * ds3 + 3.0 * c1 * ds2 + 3.0 * c2 * ds1 + c3 * ds0
     # eqs. 2.33-2.35
-    sd = math.sin(d0)
-    cd = math.cos(d0)
+    if small:
+        sd, cd = sin_cos_small(d0)
+    else:
+        sd = math.sin(d0)
+        cd = math.cos(d0)
     d1s = d1 * d1
     k1 = 2.0 * s1 * d1 + s0 * d2
     k2 = s2 - s0 * d1s
@@ -120,3 +137,11 @@ def shape_point_sc(mu, x, sth, cth, psi, o1, o2, a_s):
     s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s)
     xd2, xdd, a_in, a_out = shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2)
     return xd2, xdd, a_in, a_out, r0, r1, z0, z1
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def shape_point_small(mu, x, sth, cth, psi, o1, o2, a_s):
+    """(xdot^2, xddot, T_in/m, T_out/m) of shape_point_sc with the series of _series
+    (no libm call); valid when every declination is within SMALL_ANGLE (see arc_nodes)."""
+    s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = _geometry(x, sth, cth, psi, o1, o2, a_s, True)
+    return shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2)
