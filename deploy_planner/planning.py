@@ -101,15 +101,22 @@ ProgressCallback = Callable[[Progress], Optional[bool]]
 
 
 def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: int = 0,
-         progress: Optional[ProgressCallback] = None) -> Tuple[List[Plan], RunInfo]:
+         progress: Optional[ProgressCallback] = None,
+         wrap_problem: Optional[Callable] = None) -> Tuple[List[Plan], RunInfo]:
     """Optimise the release order and legs; return the front's plans (by propellant) and run info.
 
     ``progress(Progress)`` is called after every generation; returning False cancels
     the run (the front found so far is returned, ``RunInfo.cancelled`` set).
+    ``wrap_problem(DeploymentProblem) -> problem`` (optional) replaces the problem the
+    optimiser evaluates through (``evaluate`` / ``evaluate_partial``), e.g. by one that
+    sends the batches to remote evaluators (deploy_planner.nodes.remote); it must return
+    the same objectives.
     """
     constraints = constraints or Constraints()
     model = RouteModel(manifest, constraints)
     problem = DeploymentProblem(model)
+    if wrap_problem is not None:
+        problem = wrap_problem(problem)
     algo, settings = optimiser_settings(constraints.optimiser)
     t0 = time.perf_counter()
     if algo == "mopso":
@@ -142,6 +149,7 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
             orders, legs = res.orders, res.leg_vars
         history, n_eval, cancelled = res.history, res.n_evaluations, res.cancelled
     wall = time.perf_counter() - t0
+    orders, legs = _unique_routes(model, orders, legs)
     plans = build_plans(model, orders, legs) if len(orders) else []
     idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
     plans = [plans[q] for q in idx]
@@ -152,6 +160,21 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
                    settings=dict(constraints.optimiser),
                    total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [])
     return plans, info
+
+
+def _unique_routes(model: RouteModel, orders, legs):
+    """Drop repeated routes: same released satellites in the same order with the same leg
+    variables (with n of N, orders that differ only after the n-th satellite are one route)."""
+    orders = np.asarray(orders, dtype=np.int64).reshape(-1, model.N)
+    legs = np.asarray(legs, dtype=float).reshape(orders.shape[0], -1)
+    n, k = model.n_release, model.k
+    seen, keep = set(), []
+    for q in range(orders.shape[0]):
+        key = (tuple(orders[q, :n]), tuple(np.round(legs[q, :n * k], 12)))
+        if key not in seen:
+            seen.add(key)
+            keep.append(q)
+    return orders[keep], legs[keep]
 
 
 def _archive_rows(arch, res):

@@ -29,6 +29,8 @@ constraints:
   optimiser:
     algorithm: mopso
     mopso: {n_particles: 20, n_generations: 30}
+    # seed 000 ch. 4: shape-based legs (J2-drift two-leg strategy §4.2); "analytical" selectable
+    low_thrust: {fidelity: shape_based}
     leg_variables:
       a_d: [1.0314, 1.3]
       i_d: [66.0, 68.0]

@@ -77,7 +77,7 @@ def test_scenarios_load_and_evaluate_consistently(path):
     man, cons = load_scenario(path)
     opt = dict(cons.optimiser)
     opt.update(mopso={"n_particles": 6, "n_generations": 2},
-               hybrid={"r": 2, "n_particles": [4], "n_generations": [1]},
+               hybrid={"r": 2, "n_particles": [4], "n_generations": [1], "max_branches": 3},
                paco={"n_ants": 2, "n_generations": 1, "inner": {"n_particles": 4, "n_generations": 1}})
     plans, _ = plan(man, dataclasses.replace(cons, optimiser=opt), seed=0)
     assert plans
