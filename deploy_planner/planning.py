@@ -45,6 +45,8 @@ class RunInfo:
     leg_variables: list = field(default_factory=list)
     settings: dict = field(default_factory=dict)
     total_dv: list = field(default_factory=list)
+    #: leg-model calls during the optimisation (RouteModel.counters; "lambert" = Lambert solves)
+    counters: dict = field(default_factory=dict)
 
 
 def load_scenario(path) -> Tuple[Manifest, Constraints]:
@@ -149,6 +151,7 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
             orders, legs = res.orders, res.leg_vars
         history, n_eval, cancelled = res.history, res.n_evaluations, res.cancelled
     wall = time.perf_counter() - t0
+    counters = dict(model.counters)
     orders, legs = _unique_routes(model, orders, legs)
     plans = build_plans(model, orders, legs) if len(orders) else []
     idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
@@ -158,7 +161,8 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     info = RunInfo(algorithm=algo, seed=int(seed), n_evaluations=int(n_eval), wall_time_s=wall,
                    cancelled=bool(cancelled), history=list(history), leg_variables=list(model.free),
                    settings=dict(constraints.optimiser),
-                   total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [])
+                   total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [],
+                   counters=counters)
     return plans, info
 
 

@@ -4,8 +4,11 @@ import argparse
 import sys
 
 from . import demo, plan, transfer
+from . import publish, replan, replay, select, up, watch  # ROS verbs import rclpy lazily
 
 VERBS = {"transfer": transfer, "demo": demo, "plan": plan}
+VERBS.update({"up": up, "publish": publish, "watch": watch, "select": select, "replay": replay,
+              "replan": replan})
 
 
 def build_parser() -> argparse.ArgumentParser:

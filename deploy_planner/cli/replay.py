@@ -1,0 +1,56 @@
+"""Republish a recording's inputs into a live node set.
+
+``deploy-ops replay BAG [--rate R]``: the messages of /deploy/constraints,
+/deploy/manifest and /deploy/select in the bag (a killed recorder's file is read
+up to its last complete chunk) are published again with their recorded spacing
+divided by ``R`` (``--rate 0``: back to back), each acknowledged by the live
+readers before the next.
+"""
+import sys
+import time
+
+HELP = "republish a recording's inputs (manifest, constraints, select)"
+INPUTS = ("/deploy/constraints", "/deploy/manifest", "/deploy/select")
+
+
+def add_arguments(parser):
+    parser.add_argument("bag", help="MCAP bag written by the recorder")
+    parser.add_argument("--rate", type=float, default=1.0, help="speed factor (0: no delays)")
+    parser.add_argument("--wait", type=float, default=10.0, help="seconds to wait for the planner")
+
+
+def read_messages(path):
+    """Messages of a bag, finalised or truncated (killed recorder)."""
+    from ..recording import BagError, BagReader, read_truncated
+
+    try:
+        reader = BagReader(path)
+    except BagError:
+        return list(read_truncated(path))
+    with reader:
+        return list(reader)
+
+
+def main(args) -> int:
+    from msg_adapters import topics as T
+
+    from ._ros import session
+
+    msgs = [m for m in read_messages(args.bag) if m.topic in INPUTS]
+    if not msgs:
+        print(f"deploy-ops replay: {args.bag} holds no input messages", file=sys.stderr)
+        return 1
+    with session("deploy_ops_replay") as s:
+        if not s.wait_for_node_set(T.MANIFEST, args.wait):
+            print("deploy-ops replay: no planner is running", file=sys.stderr)
+            return 1
+        s.wait_for_readers(T.CONSTRAINTS, 1.0)
+        t_bag, t_wall = msgs[0].stamp_ns, time.monotonic()
+        for m in msgs:
+            if args.rate > 0:
+                delay = (m.stamp_ns - t_bag) / 1e9 / args.rate - (time.monotonic() - t_wall)
+                if delay > 0:
+                    time.sleep(delay)
+            s.publish(T.TOPICS[m.topic], m.text)
+    print(f"replayed {len(msgs)} input messages from {args.bag}")
+    return 0

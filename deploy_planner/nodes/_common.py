@@ -1,0 +1,109 @@
+"""Shared plumbing of the nodes: QoS, parameters, run ids, error reports, ``main()``."""
+from __future__ import annotations
+
+import hashlib
+import re
+import sys
+from typing import Callable, Optional
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from std_msgs.msg import String
+
+import msg_adapters
+from msg_adapters import topics as T
+
+#: Subscriber-side history depth of the nodes' inputs (the publisher's QoS stays that of
+#: msg_adapters.topics; a deeper reader queue keeps a burst until the callbacks take it).
+INPUT_DEPTH = 1000
+
+
+def qos(topic: T.Topic, depth: Optional[int] = None):
+    """rclpy QoSProfile of ``topic`` (msg_adapters.topics), optionally with another depth."""
+    profile = dict(topic.qos)
+    if depth is not None:
+        profile["depth"] = int(depth)
+    return T.to_rclpy(profile)
+
+
+def declare(node, name: str, default, description: str, read_only: bool = False):
+    """Declare a parameter with a descriptor; return its value."""
+    node.declare_parameter(name, default, ParameterDescriptor(description=description,
+                                                              read_only=read_only))
+    return node.get_parameter(name).value
+
+
+def string(text: str) -> String:
+    msg = String()
+    msg.data = text
+    return msg
+
+
+def digest(text: str) -> str:
+    """8 hex digits identifying a document text ("" for absent)."""
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:8]
+
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9_-]+")
+
+
+def make_run_id(manifest_id: str, manifest_text: str, constraints_text: str, n: int, seed: int) -> str:
+    """``<manifest id>.<manifest digest><constraints digest>.<n>-s<seed>`` (docs/operations.md)."""
+    safe = _UNSAFE.sub("_", manifest_id)[:48] or "manifest"
+    return f"{safe}.{digest(manifest_text)}{digest(constraints_text)}.{n}-s{seed}"
+
+
+def parse_run_id(run_id: str):
+    """(manifest digest, constraints digest) of a run id made by :func:`make_run_id`, or None."""
+    parts = run_id.rsplit(".", 2)
+    if len(parts) != 3 or len(parts[1]) != 16:
+        return None
+    return parts[1][:8], parts[1][8:]
+
+
+def run_seed(run_id: str) -> Optional[int]:
+    """The optimiser seed recorded in a run id made by :func:`make_run_id`, or None."""
+    tail = run_id.rsplit("-s", 1)
+    try:
+        return int(tail[1]) if len(tail) == 2 else None
+    except ValueError:
+        return None
+
+
+def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, raw) -> None:
+    """One error@1 on /deploy/errors for a rejected input, and a log line."""
+    rep = msg_adapters.report(exc, topic, raw, node=node.get_name())
+    node.get_logger().warning(f"rejected message on {topic}: {rep.path}: {rep.reason}")
+    publisher.publish(string(msg_adapters.encode(rep)))
+
+
+def restore_sigint() -> None:
+    """Ctrl-C/SIGINT raises KeyboardInterrupt even if the parent shell ignored SIGINT
+    (background jobs of a non-interactive shell inherit SIG_IGN)."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
+def run(make_node: Callable[[], object], args=None, executor_factory=SingleThreadedExecutor) -> int:
+    """The ros2/demos ``main()``: init, spin, and on Ctrl-C or external shutdown destroy the
+    node (calling its ``close()`` first, if any) and ``rclpy.try_shutdown()``."""
+    restore_sigint()
+    rclpy.init(args=sys.argv if args is None else args)
+    node = None
+    try:
+        node = make_node()
+        executor = executor_factory()
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            close = getattr(node, "close", None)
+            if close is not None:
+                close()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return 0

@@ -1,0 +1,343 @@
+"""Planner node: manifest + constraints -> Pareto front on /deploy/plan.
+
+Inputs are validated by :mod:`msg_adapters` (a rejection is one error@1 on
+/deploy/errors naming the field; the node keeps serving). Each accepted
+manifest becomes a *job*; a worker thread runs :func:`deploy_planner.planning.plan`
+on one job at a time, so the executor keeps serving callbacks. The optimiser's
+batches go through :class:`~deploy_planner.nodes.remote.RemoteProblem` to the
+evaluator nodes (/deploy/eval/request, /deploy/eval/result), or are evaluated
+in-process when none answers. Progress goes to /deploy/status, the front to
+/deploy/plan (latched), a summary to /diagnostics.
+
+Queue policy (parameter ``on_new_manifest``): ``queue`` plans every manifest in
+arrival order; ``cancel_running`` aborts the running run and drops queued jobs
+(each gets a status ``aborted``), so only the newest manifest is planned.
+Every accepted manifest ends in exactly one terminal status (``finished`` with a
+plan, or ``aborted``) or in one error@1.
+"""
+from __future__ import annotations
+
+import collections
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Optional
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.duration import Duration
+from rclpy.node import Node
+from std_msgs.msg import String
+
+import msg_adapters
+from msg_adapters import topics as T
+
+from ..model import Constraints, ModelError
+from ..planning import optimiser_settings, plan
+from . import remote
+from ._common import (INPUT_DEPTH, declare, make_run_id, publish_error, qos, run, string)
+
+POLICIES = ("queue", "cancel_running")
+
+
+@dataclass
+class Job:
+    """An accepted manifest waiting to be planned."""
+
+    manifest_text: str
+    manifest: object
+    received: float
+    constraints_text: Optional[str] = None  # bound when the run starts
+    constraints: Optional[Constraints] = None
+    run_id: str = ""
+    seed: int = 0
+    cancel: threading.Event = field(default_factory=threading.Event)
+
+
+def _budget(constraints: Constraints) -> Optional[int]:
+    """Number of progress reports the run will make, when known (for the ETA)."""
+    try:
+        algo, s = optimiser_settings(constraints.optimiser)
+    except ModelError:
+        return None
+    if algo == "mopso":
+        return s.n_generations + 1
+    if algo == "paco":
+        return s.n_generations * (s.inner.n_generations + 1)
+    return None
+
+
+class PlannerNode(Node):
+    """See the module docstring; parameters in docs/operations.md."""
+
+    def __init__(self, name: str = "planner", **kwargs):
+        super().__init__(name, **kwargs)
+        self.seed = declare(self, "seed", 0, "optimiser seed unless constraints.optimiser.seed is set")
+        self.policy = declare(self, "on_new_manifest", "queue",
+                              "queue | cancel_running: what a new manifest does to the running run")
+        if self.policy not in POLICIES:
+            raise ValueError(f"on_new_manifest must be one of {POLICIES}, got {self.policy!r}")
+        self.remote_evaluation = declare(self, "remote_evaluation", True,
+                                         "send batches to evaluator nodes when any is running")
+        self.eval_timeout_s = declare(self, "eval_timeout_s", 5.0,
+                                      "re-dispatch a batch chunk unanswered after this many seconds")
+        self.local_fallback = declare(self, "local_fallback", True,
+                                      "evaluate in-process (with a warning) when no evaluator answers")
+        self.evaluator_wait_s = declare(self, "evaluator_wait_s", 0.0,
+                                        "at a run's start, wait up to this long for an evaluator")
+        self.min_chunk = declare(self, "min_chunk", 1, "fewest candidates per evaluator request")
+        self.settle_s = declare(self, "settle_s", 0.2,
+                                "delay between a manifest and its run, for its constraints to arrive")
+        self.status_period_s = declare(self, "status_period_s", 0.1,
+                                       "shortest interval between two running status messages")
+
+        self.pub_plan = self.create_publisher(String, T.PLAN.name, qos(T.PLAN))
+        self.pub_status = self.create_publisher(String, T.STATUS.name, qos(T.STATUS))
+        self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
+        self.pub_request = self.create_publisher(String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST))
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        # constraints first: when both are ready the executor takes them in creation order
+        self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
+                                 qos(T.CONSTRAINTS, INPUT_DEPTH))
+        self.create_subscription(String, T.MANIFEST.name, self._on_manifest,
+                                 qos(T.MANIFEST, INPUT_DEPTH))
+        self.create_subscription(String, T.EVAL_RESULT.name, self._on_result,
+                                 qos(T.EVAL_RESULT, INPUT_DEPTH))
+        self.create_timer(1.0, self._diagnostics)
+
+        self._lock = threading.Lock()
+        self._wake = threading.Condition(self._lock)
+        self._queue: collections.deque = collections.deque()
+        self._running: Optional[Job] = None
+        self._last_started: Optional[Job] = None
+        self._constraints_text = ""
+        self._constraints = Constraints()
+        self._n_runs = 0
+        self._stop = threading.Event()
+        self.dispatcher = remote.Dispatcher(
+            self._send_request, self._evaluators, self._local_batch,
+            timeout_s=self.eval_timeout_s, fallback=self.local_fallback, min_chunk=self.min_chunk,
+            warn=lambda text: self.get_logger().warning(text))
+        self._local_problem = None
+        self._run_id = ""
+        self.counters = collections.Counter()
+        self._worker = threading.Thread(target=self._work, name="planner-worker", daemon=True)
+        self._worker.start()
+
+    # -- inputs ---------------------------------------------------------------------------
+    def _on_constraints(self, msg: String) -> None:
+        try:
+            constraints = msg_adapters.decode_constraints(msg.data)
+        except msg_adapters.DecodeError as exc:
+            self.counters["rejected"] += 1
+            publish_error(self, self.pub_errors, exc, T.CONSTRAINTS.name, msg.data)
+            return
+        with self._wake:
+            self._constraints_text, self._constraints = msg.data, constraints
+            last = self._last_started
+            replan = (last is not None and not self._queue and last.constraints_text != msg.data)
+        self.counters["constraints"] += 1
+        if replan:  # new constraints for a manifest already planned: plan it again
+            self._enqueue(Job(last.manifest_text, last.manifest, time.monotonic()))
+
+    def _on_manifest(self, msg: String) -> None:
+        try:
+            manifest = msg_adapters.decode_manifest(msg.data)
+        except msg_adapters.DecodeError as exc:
+            self.counters["rejected"] += 1
+            publish_error(self, self.pub_errors, exc, T.MANIFEST.name, msg.data)
+            return
+        self.counters["manifests"] += 1
+        self._enqueue(Job(msg.data, manifest, time.monotonic()))
+
+    def _enqueue(self, job: Job) -> None:
+        dropped = []
+        with self._wake:
+            if self.policy == "cancel_running":
+                dropped = list(self._queue)
+                self._queue.clear()
+                if self._running is not None:
+                    self._running.cancel.set()
+                    self.dispatcher.cancel()
+            self._queue.append(job)
+            self._wake.notify_all()
+        for old in dropped:
+            self._bind(old)
+            self._status(old.run_id, "aborted", 0, 0, 0, None, None)
+
+    def _on_result(self, msg: String) -> None:
+        try:
+            res = msg_adapters.decode_eval_result(msg.data)
+        except msg_adapters.DecodeError as exc:
+            publish_error(self, self.pub_errors, exc, T.EVAL_RESULT.name, msg.data)
+            return
+        self.dispatcher.deliver(res.request_id, res.costs, res.evaluator)
+
+    # -- evaluation -----------------------------------------------------------------------
+    def _evaluators(self):
+        """Names of the evaluator nodes: the publishers of /deploy/eval/result."""
+        if not self.remote_evaluation:
+            return []
+        return [info.node_name for info in self.get_publishers_info_by_topic(T.EVAL_RESULT.name)]
+
+    def _send_request(self, request_id: str, rows) -> None:
+        req = msg_adapters.EvalRequest(
+            request_id=request_id,
+            problem=msg_adapters.ProblemRef(run_id=self._run_id, manifest_id=self._manifest_id),
+            candidates=tuple(tuple(r) for r in rows.tolist()))
+        self.pub_request.publish(string(msg_adapters.encode(req)))
+
+    def _local_batch(self, rows):
+        return remote.evaluate_rows(self._local_problem, rows)
+
+    def _wrap(self, problem):
+        self._local_problem = problem
+        return remote.RemoteProblem(problem, lambda rows: self.dispatcher.evaluate(self._run_id, rows))
+
+    # -- the worker -----------------------------------------------------------------------
+    def _bind(self, job: Job) -> None:
+        if job.constraints_text is None:
+            with self._lock:
+                job.constraints_text, job.constraints = self._constraints_text, self._constraints
+                self._n_runs += 1
+                n = self._n_runs
+            job.seed = int(job.constraints.optimiser.get("seed", self.seed))
+            job.run_id = make_run_id(job.manifest.id, job.manifest_text, job.constraints_text, n, job.seed)
+
+    def _next_job(self) -> Optional[Job]:
+        with self._wake:
+            while not self._queue:
+                if self._stop.is_set():
+                    return None
+                self._wake.wait(0.2)
+            job = self._queue[0]
+        delay = job.received + self.settle_s - time.monotonic()
+        if delay > 0 and self._stop.wait(delay):
+            return None
+        with self._wake:
+            if not self._queue or self._queue[0] is not job:
+                return self._next_job() if not self._stop.is_set() else None
+            self._queue.popleft()
+            self._running = job
+        self._bind(job)
+        with self._lock:
+            self._last_started = job
+        return job
+
+    def _work(self) -> None:
+        while not self._stop.is_set():
+            job = self._next_job()
+            if job is None:
+                return
+            try:
+                self._run(job)
+            except Exception as exc:  # noqa: BLE001 - keep serving; report the run as aborted
+                self.get_logger().error(f"run {job.run_id} failed: {exc!r}")
+                self._reject(job, "$", f"planning failed: {exc}")
+                self._status(job.run_id, "aborted", 0, 0, 0, None, None)
+            finally:
+                with self._lock:
+                    self._running = None
+
+    def _reject(self, job: Job, path: str, reason: str) -> None:
+        topic = T.CONSTRAINTS.name if path.startswith(("$.optimiser", "$.max_", "$.propellant",
+                                                        "$.penalty")) else T.MANIFEST.name
+        raw = job.constraints_text if topic == T.CONSTRAINTS.name else job.manifest_text
+        publish_error(self, self.pub_errors, msg_adapters.DecodeError(path, reason), topic, raw)
+
+    def _run(self, job: Job) -> None:
+        self._run_id, self._manifest_id = job.run_id, job.manifest.id
+        self.dispatcher.reset()
+        if job.cancel.is_set():
+            self._status(job.run_id, "aborted", 0, 0, 0, None, None)
+            return
+        if self.remote_evaluation and self.evaluator_wait_s > 0:
+            deadline = time.monotonic() + self.evaluator_wait_s
+            while not self._evaluators() and time.monotonic() < deadline and not self._stop.is_set():
+                time.sleep(0.05)
+        seed = job.seed
+        budget = _budget(job.constraints)
+        t0 = time.monotonic()
+        state = {"last": 0.0, "n": 0, "p": None}
+
+        def progress(p):
+            state["n"] += 1
+            state["p"] = p
+            now = time.monotonic()
+            if now - state["last"] >= self.status_period_s:
+                state["last"] = now
+                eta = None
+                if budget:
+                    eta = max(0.0, (now - t0) / state["n"] * (budget - state["n"]))
+                self._status(job.run_id, "running", p.generation, p.n_evaluations, p.front_size,
+                             p.hypervolume, eta)
+            return not (job.cancel.is_set() or self._stop.is_set())
+
+        self._status(job.run_id, "running", 0, 0, 0, None, None)
+        try:
+            plans, info = plan(job.manifest, job.constraints, seed=seed, progress=progress,
+                               wrap_problem=self._wrap if self.remote_evaluation else None)
+        except remote.DispatchCancelled:
+            self._status(job.run_id, "aborted", 0, 0, 0, None, None)
+            return
+        except ModelError as exc:
+            self._reject(job, "$." + exc.field, exc.reason)
+            self._status(job.run_id, "aborted", 0, 0, 0, None, None)
+            return
+        p = state["p"]
+        hv = None if p is None else p.hypervolume
+        if info.cancelled:
+            self._status(job.run_id, "aborted", 0 if p is None else p.generation, info.n_evaluations,
+                         len(plans), hv, None)
+            return
+        doc = msg_adapters.encode(msg_adapters.PlanSet(run_id=job.run_id, manifest_id=job.manifest.id,
+                                                       plans=plans, body=job.manifest.body))
+        self.pub_plan.publish(string(doc))
+        self.pub_plan.wait_for_all_acked(Duration(seconds=2.0))
+        self.counters["plans"] += 1
+        self._status(job.run_id, "finished", 0 if p is None else p.generation, info.n_evaluations,
+                     len(plans), hv, 0.0)
+        self.get_logger().info(f"run {job.run_id}: {len(plans)} plans, {info.n_evaluations} "
+                               f"evaluations in {info.wall_time_s:.2f} s")
+
+    def _status(self, run_id, state, generation, evaluations, front_size, hv, eta) -> None:
+        if hv is not None and not (hv == hv and hv >= 0.0 and hv != float("inf")):
+            hv = None
+        st = msg_adapters.Status(run_id=run_id, state=state, generation=int(generation),
+                                 evaluations=int(evaluations), front_size=int(front_size),
+                                 hypervolume=hv, eta_s=eta, node=self.get_name())
+        self.pub_status.publish(string(msg_adapters.encode(st)))
+        if state in ("finished", "aborted"):
+            self.pub_status.wait_for_all_acked(Duration(seconds=2.0))
+
+    # -- diagnostics and shutdown -----------------------------------------------------------
+    def _diagnostics(self) -> None:
+        with self._lock:
+            queued, running = len(self._queue), self._running
+        st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f"deploy_planner/{self.get_name()}",
+                              message="running" if running else "idle", hardware_id="")
+        values = {"queued": queued, "run_id": running.run_id if running else "",
+                  "evaluators": len(self._evaluators()), **self.counters, **self.dispatcher.stats}
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+        arr = DiagnosticArray()
+        arr.header.stamp = self.get_clock().now().to_msg()
+        arr.status = [st]
+        self.pub_diag.publish(arr)
+
+    def close(self) -> None:
+        """Stop the worker (the running run is cancelled at its next generation)."""
+        self._stop.set()
+        with self._wake:
+            if self._running is not None:
+                self._running.cancel.set()
+            self._wake.notify_all()
+        self.dispatcher.cancel()
+        self._worker.join(timeout=5.0)
+
+
+def main(args=None) -> int:
+    return run(PlannerNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

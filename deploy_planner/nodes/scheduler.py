@@ -1,0 +1,119 @@
+"""Scheduler node: picks a plan of the front and publishes its timeline (latched).
+
+On every /deploy/plan it schedules the plan chosen by the ``policy`` parameter
+(``knee``, ``min_propellant`` a.k.a. ``cheapest``, ``min_duration`` a.k.a.
+``fastest``); a /deploy/select (select@1: a policy or a ``plan_index`` into the
+front of run ``run_id``, ``*`` meaning the latest run) re-schedules. The timeline
+is :func:`deploy_planner.schedule.timeline` of the chosen plan.
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+from rclpy.node import Node
+from std_msgs.msg import String
+
+import msg_adapters
+from msg_adapters import topics as T
+
+from ..astro.epochs import iso_to_jd, jd_to_iso
+from ..routing.pareto import knee_point
+from ..schedule import timeline
+from ._common import INPUT_DEPTH, declare, publish_error, qos, run, string
+
+ALIASES = {"fastest": "min_duration", "cheapest": "min_propellant", "knee": "knee",
+           "min_duration": "min_duration", "min_propellant": "min_propellant"}
+
+
+def choose(plans, policy: str) -> int:
+    """Index of the plan ``policy`` picks (among the feasible plans when there are any)."""
+    policy = ALIASES[policy]
+    pool = [k for k, p in enumerate(plans) if p.feasible] or list(range(len(plans)))
+    F = np.array([[plans[k].propellant, plans[k].duration] for k in pool])
+    if policy == "min_propellant":
+        j = int(np.lexsort((F[:, 1], F[:, 0]))[0])
+    elif policy == "min_duration":
+        j = int(np.lexsort((F[:, 0], F[:, 1]))[0])
+    else:
+        j = knee_point(F)
+    return pool[j]
+
+
+def start_epoch(plan, manifest=None) -> str:
+    """The mission start: the manifest's, else the first release minus its leg's duration."""
+    if manifest is not None:
+        return manifest.start_epoch
+    first = plan.releases[0]
+    return jd_to_iso(iso_to_jd(first.epoch) - first.leg.duration)
+
+
+class SchedulerNode(Node):
+    """See the module docstring."""
+
+    def __init__(self, name: str = "scheduler", **kwargs):
+        super().__init__(name, **kwargs)
+        self.policy = declare(self, "policy", "knee", "default choice: knee | cheapest | fastest")
+        if self.policy not in ALIASES:
+            raise ValueError(f"policy must be one of {sorted(ALIASES)}, got {self.policy!r}")
+        self.pub_timeline = self.create_publisher(String, T.TIMELINE.name, qos(T.TIMELINE))
+        self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
+        self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
+        self.create_subscription(String, T.PLAN.name, self._on_plan, qos(T.PLAN, INPUT_DEPTH))
+        self.create_subscription(String, T.SELECT.name, self._on_select, qos(T.SELECT, INPUT_DEPTH))
+        self._manifests = {}
+        self._plans: Optional[msg_adapters.PlanSet] = None
+
+    def _on_manifest(self, msg: String) -> None:
+        try:
+            m = msg_adapters.decode_manifest(msg.data)
+        except msg_adapters.DecodeError:
+            return  # the planner reports rejected manifests
+        self._manifests[m.id] = m
+        while len(self._manifests) > 64:
+            self._manifests.pop(next(iter(self._manifests)))
+
+    def _on_plan(self, msg: String) -> None:
+        try:
+            ps = msg_adapters.decode_plan(msg.data)
+        except msg_adapters.DecodeError as exc:
+            publish_error(self, self.pub_errors, exc, T.PLAN.name, msg.data)
+            return
+        self._plans = ps
+        if ps.plans:
+            self._schedule(choose(ps.plans, self.policy))
+
+    def _on_select(self, msg: String) -> None:
+        try:
+            sel = msg_adapters.decode_select(msg.data)
+            ps = self._plans
+            if ps is None or not ps.plans:
+                raise msg_adapters.DecodeError("$.run_id", "no plan has been received yet")
+            if sel.run_id not in ("*", ps.run_id):
+                raise msg_adapters.DecodeError("$.run_id", f"unknown run {sel.run_id!r}; the latest "
+                                               f"run is {ps.run_id!r}")
+            if sel.plan_index is not None and sel.plan_index >= len(ps.plans):
+                raise msg_adapters.DecodeError("$.plan_index", f"{sel.plan_index} is out of range: "
+                                               f"the front holds {len(ps.plans)} plans")
+        except msg_adapters.DecodeError as exc:
+            publish_error(self, self.pub_errors, exc, T.SELECT.name, msg.data)
+            return
+        index = sel.plan_index if sel.plan_index is not None else choose(ps.plans, sel.policy)
+        self._schedule(index)
+
+    def _schedule(self, index: int) -> None:
+        ps = self._plans
+        chosen = ps.plans[index]
+        tl = timeline(chosen, start_epoch(chosen, self._manifests.get(ps.manifest_id)), plan_index=index)
+        doc = msg_adapters.encode(msg_adapters.TimelineMessage(run_id=ps.run_id,
+                                                               manifest_id=ps.manifest_id, timeline=tl))
+        self.pub_timeline.publish(string(doc))
+        self.get_logger().info(f"run {ps.run_id}: scheduled plan {index} ({len(tl.events)} events)")
+
+
+def main(args=None) -> int:
+    return run(SchedulerNode, args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

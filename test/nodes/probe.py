@@ -1,0 +1,71 @@
+"""The test process's own rclpy node: records every /deploy/* message, publishes with acks."""
+import json
+import time
+
+import rclpy
+from rclpy.duration import Duration
+from rclpy.executors import SingleThreadedExecutor
+from std_msgs.msg import String
+
+from msg_adapters import topics as T
+
+
+class Probe:
+    def __init__(self, domain_id: int):
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=domain_id)
+        self.node = rclpy.create_node("deploy_ops_test_probe", context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.got = {name: [] for name in T.TOPICS}
+        self.pubs = {}
+        for topic in T.TOPICS.values():
+            profile = T.to_rclpy(dict(topic.qos, depth=10000))
+            self.node.create_subscription(String, topic.name,
+                                          lambda m, n=topic.name: self.got[n].append(m.data), profile)
+
+    def docs(self, topic):
+        return [json.loads(t) for t in self.got[topic]]
+
+    def spin_until(self, done, timeout_s, what="condition"):
+        deadline = time.monotonic() + timeout_s
+        while not done():
+            if time.monotonic() > deadline:
+                raise AssertionError(f"timed out after {timeout_s} s waiting for {what}")
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def spin_for(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def publisher(self, topic):
+        if topic.name not in self.pubs:
+            self.pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.qos))
+        return self.pubs[topic.name]
+
+    def wait_readers(self, topic, node_names, timeout_s=30.0):
+        """Wait until each named node subscribes to ``topic``."""
+        def ok():
+            names = {i.node_name for i in self.node.get_subscriptions_info_by_topic(topic.name)}
+            return set(node_names) <= names
+        self.spin_until(ok, timeout_s, f"{node_names} reading {topic.name}")
+
+    def wait_writers(self, topic, node_names, timeout_s=30.0):
+        def ok():
+            names = {i.node_name for i in self.node.get_publishers_info_by_topic(topic.name)}
+            return set(node_names) <= names
+        self.spin_until(ok, timeout_s, f"{node_names} writing {topic.name}")
+
+    def publish(self, topic, text, ack_s=10.0):
+        pub = self.publisher(topic)
+        msg = String()
+        msg.data = text
+        pub.publish(msg)
+        assert pub.wait_for_all_acked(Duration(seconds=ack_s)), f"no ack on {topic.name}"
+        self.executor.spin_once(timeout_sec=0)
+
+    def close(self):
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
