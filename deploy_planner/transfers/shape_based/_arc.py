@@ -13,7 +13,7 @@ from ...astro.constants import G0_KM
 from ..leg import BAD_INPUT, OK
 from ._frame import orbit_descriptor, reference_frame
 from ._quadrature import dv_cumulative, hermite_cumulative
-from ._series import SMALL_ANGLE
+from ._series import SMALL_ANGLE, SMALL_EXP, exp_small
 from ._shape import shape_point, shape_point_sc, shape_point_small
 
 
@@ -93,6 +93,10 @@ def node_masses(dv_cum, isp, mass, backward, out):
     c = isp * G0_KM
     n = dv_cum.shape[0]
     ref = dv_cum[n - 1] if backward else 0.0
+    if abs(dv_cum[n - 1] - dv_cum[0]) <= SMALL_EXP * c:  # (dv_cum is monotone) call-free, vectorised
+        for k in range(n):
+            out[k] = mass * exp_small((ref - dv_cum[k]) / c)
+        return out
     for k in range(n):
         out[k] = mass * math.exp((ref - dv_cum[k]) / c)
     return out

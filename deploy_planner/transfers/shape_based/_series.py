@@ -44,3 +44,21 @@ def sin_cos_small(x):
     c = 1.0 / 24.0 + y * c
     c = -0.5 + y * c
     return x + x * (y * s), 1.0 + y * c
+
+
+SMALL_EXP = 0.0625  # [-]
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def exp_small(x):
+    """exp(x) for |x| <= SMALL_EXP (series to x^9; first omitted term < 3e-19 relative)."""
+    p = 1.0 / 362880.0
+    p = 1.0 / 40320.0 + x * p
+    p = 1.0 / 5040.0 + x * p
+    p = 1.0 / 720.0 + x * p
+    p = 1.0 / 120.0 + x * p
+    p = 1.0 / 24.0 + x * p
+    p = 1.0 / 6.0 + x * p
+    p = 0.5 + x * p
+    p = 1.0 + x * p
+    return 1.0 + x * p

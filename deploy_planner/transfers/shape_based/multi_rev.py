@@ -46,7 +46,7 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
     mee_arr = np.asarray(mee_arr, dtype=float)
     start, far = (mee_arr, mee_dep) if backward else (mee_dep, mee_arr)
     end_l = math.nan if free_end else float(far[5])
-    arcs = np.zeros((max_arcs, N_REC))
+    arcs = np.empty((max_arcs, N_REC))  # the kernel fills every field of the rows it returns
     j2_out = np.zeros(N_J2_OUT)
     mee_end = np.full(6, np.nan)
     st, n, m_far, dur, t_thr, fb, n_eval = multi_rev_kernel(
