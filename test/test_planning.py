@@ -82,3 +82,14 @@ def test_scenarios_load_and_evaluate_consistently(path):
     plans, _ = plan(man, dataclasses.replace(cons, optimiser=opt), seed=0)
     assert plans
     assert_consistent([p for p in plans if not any("failed" in v for v in p.violations)], man)
+
+
+def test_lambert_calls_counted_per_leg():
+    """RunInfo.counters['lambert']: two Lambert solves per impulsive J2-drift leg, one per
+    direct leg (seed 000 Table 3.8 measures cost in Lambert calls)."""
+    man = leo_manifest(4)  # every RAAN differs: 4 J2-drift legs of 2 Lambert arcs per route
+    cons = Constraints(optimiser={"algorithm": "mopso", "leg_variables": FIXED,
+                                  "mopso": {"n_particles": 6, "n_generations": 2}})
+    _, info = plan(man, cons, seed=0)
+    assert info.counters["lambert"] == info.n_evaluations * 4 * 2
+    assert info.counters["low_thrust_j2_drift"] == 0

@@ -195,6 +195,10 @@ class RouteModel:
         else:
             self.lt_gl = math.nan if self.lt_fidelity == L.LT_SHAPE_BASED else 0.0
         self.workers = s0.workers
+        #: cumulative leg-model calls (rows) of this model: Lambert solves (seed 000 Table 3.8's
+        #: measure), impulsive J2-drift legs (2 Lambert solves each, included in "lambert"),
+        #: low-thrust legs by kind
+        self.counters = {"lambert": 0, "low_thrust_j2_drift": 0, "low_thrust_direct": 0, "phasing": 0}
         self.rendezvous = manifest.strategy == "rendezvous"
         if manifest.strategy not in ("auto", "rendezvous"):
             raise ModelError("strategy", "must be 'auto' or 'rendezvous'")
@@ -433,6 +437,8 @@ class RouteModel:
         # transfers
         idx = np.flatnonzero(kind == L.J2_DRIFT)
         if idx.size:
+            self.counters["low_thrust_j2_drift" if self.low_thrust else "lambert"] += \
+                idx.size * (1 if self.low_thrust else 2)
             if self.low_thrust:
                 d, p, du, arr, st, nr = L.run_rows(
                     L.lt_j2_drift_rows, ((mu, R, J2), (kv[idx], Kj[idx], t_dep[idx], a_d[idx], i_d[idx],
@@ -457,6 +463,7 @@ class RouteModel:
             idx = np.flatnonzero(kind == kd)
             if not idx.size:
                 continue
+            self.counters["low_thrust_direct" if self.low_thrust else "lambert"] += idx.size
             if self.low_thrust:
                 d, p, tof, arr, st, nr = L.run_rows(
                     L.lt_direct_rows, ((mu, R, J2), (kv[idx], Kj[idx], t_dep[idx], m[idx])),
@@ -481,6 +488,7 @@ class RouteModel:
         ph_dur = np.zeros(n)
         ph_dv = np.zeros(n)
         if ph.size:
+            self.counters["phasing"] += ph.size
             kph = np.where((kind[ph] == L.PHASING)[:, None], kv[ph], arrival[ph])
             kph = np.ascontiguousarray(kph)
             slot_lat = ref_lat[ph] + self.slot[j[ph]]  # the slot's mean argument of latitude at ref_t
