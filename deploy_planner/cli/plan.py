@@ -1,6 +1,7 @@
 """Plan a deployment: optimise the release order and legs of a scenario, write the front.
 
-``deploy-ops plan SCENARIO.yaml [--seed N] [--out DIR]`` reads a scenario (a
+``deploy-ops plan SCENARIO.yaml [--seed N] [--out DIR] [--fidelity shape_based|analytical]
+[--workers N]`` reads a scenario (a
 ``manifest`` and a ``constraints`` document, see :mod:`deploy_planner.planning`),
 runs the optimiser its constraints name, and writes
 
@@ -27,6 +28,10 @@ def add_arguments(parser):
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.add_argument("--out", default=None, help="output directory (default: plan_<scenario>)")
     parser.add_argument("--quiet", action="store_true", help="no progress line")
+    parser.add_argument("--fidelity", choices=("shape_based", "analytical"), default=None,
+                        help="low-thrust leg model for this run (overrides optimiser.low_thrust.fidelity)")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="threads for a population's shape-based legs (overrides optimiser.workers)")
 
 
 class ProgressLine:
@@ -70,6 +75,8 @@ def release_table(p) -> str:
         row("t_wait [d]", lambda lg: f(lg.durations.get("drift_wait", 0.0) + lg.durations.get("coast", 0.0), ".4f")),
         row("M_prop,2 [kg]", lambda lg: f(lg.variables.get("prop_2"), ".2f")),
         row("TOF_2 [d]", lambda lg: f(lg.durations.get("transfer_2"), ".4f")),
+        row("rev 1 / 2", lambda lg: ("-" if "n_rev_1" not in lg.variables else
+                                     f"{lg.variables['n_rev_1']} / {lg.variables.get('n_rev_2', '-')}")),
         row("phasing [d]", lambda lg: f(lg.durations.get("phasing"), ".4f")),
         row("M_prop,ph [kg]", lambda lg: f(lg.variables.get("prop_phasing"), ".2f")),
     ]
@@ -130,8 +137,21 @@ def _figures(out: Path, manifest, plans):
     plt.close(fig)
 
 
+def _override(constraints, args):
+    """Constraints with the command line's --fidelity / --workers in the optimiser settings."""
+    import dataclasses
+
+    opt = dict(constraints.optimiser)
+    if getattr(args, "fidelity", None):
+        opt["low_thrust"] = {**dict(opt.get("low_thrust") or {}), "fidelity": args.fidelity}
+    if getattr(args, "workers", None):
+        opt["workers"] = int(args.workers)
+    return dataclasses.replace(constraints, optimiser=opt)
+
+
 def main(args) -> int:
     manifest, constraints = load_scenario(args.scenario)
+    constraints = _override(constraints, args)
     bar = ProgressLine(enabled=not args.quiet)
     try:
         plans, info = plan(manifest, constraints, seed=args.seed, progress=bar)

@@ -47,3 +47,23 @@ def test_plan_verb_rejects_bad_scenario(tmp_path, capsys):
     bad.write_text("manifest: {schema: manifest@1, id: x}\n")
     assert main(["plan", str(bad), "--out", str(tmp_path / "o")]) == 2
     assert "error" in capsys.readouterr().err
+
+
+def test_plan_verb_fidelity_option_reaches_the_route_model(tmp_path, capsys):
+    """--fidelity analytical on a low-thrust scenario: legs without revolution counts;
+    the default (shape-based) reports them."""
+    doc = yaml.safe_load(_scenario(tmp_path).read_text())
+    doc["manifest"]["vehicle"] = {"dry_mass": 50.0, "propellant": 20.0, "isp": 3500.0, "thrust": 0.5,
+                                  "propulsion": "low_thrust"}
+    doc["constraints"]["optimiser"]["leg_variables"] = {"a_d": [1.1, 1.3], "i_d": [66.0, 66.0]}
+    doc["constraints"]["optimiser"]["mopso"] = {"n_particles": 4, "n_generations": 1}
+    path = tmp_path / "lt.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    for fid, has_rev in (("analytical", False), (None, True)):
+        out = tmp_path / f"o_{fid}"
+        argv = ["plan", str(path), "--out", str(out), "--quiet", "--workers", "2"]
+        assert main(argv + (["--fidelity", fid] if fid else [])) == 0
+        legs = [r["leg"] for p in json.loads((out / "plan.json").read_text())["plans"] for r in p["releases"]]
+        assert all(("n_rev_1" in lg["variables"]) == has_rev for lg in legs)
+        assert all(lg["kind"] == "low_thrust_j2_drift" for lg in legs)
+    assert "rev 1 / 2" in capsys.readouterr().out
