@@ -13,7 +13,7 @@ from ...astro.constants import G0_KM
 from ..leg import BAD_INPUT, OK
 from ._frame import orbit_descriptor, reference_frame
 from ._quadrature import dv_cumulative, hermite_cumulative
-from ._series import SMALL_ANGLE, SMALL_EXP, exp_small
+from ._series import SMALL_ANGLE, SMALL_EXP, TIER_BOUND, exp_small
 from ._shape import shape_point, shape_point_sc, shape_point_small
 
 
@@ -45,8 +45,9 @@ def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
     cs = math.cos(psi * h)
     sn = math.sin(psi * h)
     # |delta_j| <= alpha_j <= tan(alpha_j), and |delta| <= (1 + |a_s| / 256)(alpha_1 + alpha_2)
-    # (|chi8| <= 1 + |a_s| max x^4 (1 - x)^4): the series are valid on the whole arc
-    if (o1[8] + o2[8]) * (1.0 + abs(a_s) / 256.0) <= SMALL_ANGLE:
+    # (|chi8| <= 1 + |a_s| max x^4 (1 - x)^4): bounds every series argument on the arc
+    bound = (o1[8] + o2[8]) * (1.0 + abs(a_s) / 256.0)
+    if bound <= SMALL_ANGLE:
         # theta's sine and cosine, rotated by psi h (the drift, ~ n eps, is far below the
         # quadrature error), parked in a_in, a_out; then a loop free of calls and exits
         sth = 0.0
@@ -56,14 +57,12 @@ def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
                 sth, cth = sth * cs + cth * sn, cth * cs - sth * sn
             a_in[k] = sth
             a_out[k] = cth
-        for k in range(n):
-            xd2, xdd, ai, ao = shape_point_small(mu, k * h, a_in[k], a_out[k], psi, o1, o2, a_s)
-            ix = 1.0 / math.sqrt(xd2)
-            inv_xd[k] = ix
-            d_inv_xd[k] = -xdd * ix * ix * ix
-            a_in[k] = ai
-            a_out[k] = ao
-            acc[k] = math.sqrt(ai * ai + ao * ao)
+        if bound <= TIER_BOUND[3]:
+            _series_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out, 3)
+        elif bound <= TIER_BOUND[2]:
+            _series_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out, 2)
+        else:
+            _series_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out, 1)
         # xdot^2 <= 0, inf or nan gives 1/xdot <= 0 or not finite; xddot not finite
         # gives d(1/xdot)/dx not finite
         for k in range(n):
@@ -85,6 +84,22 @@ def arc_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out):
         a_out[k] = ao
         acc[k] = math.sqrt(ai * ai + ao * ao)
     return OK
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _series_nodes(mu, psi, o1, o2, a_s, inv_xd, d_inv_xd, acc, a_in, a_out, tier):
+    """The node loop of arc_nodes with the series of tier (a constant); a_in, a_out
+    hold sin and cos of theta on entry."""
+    n = inv_xd.shape[0]
+    h = 1.0 / (n - 1)
+    for k in range(n):
+        xd2, xdd, ai, ao = shape_point_small(mu, k * h, a_in[k], a_out[k], psi, o1, o2, a_s, tier)
+        ix = 1.0 / math.sqrt(xd2)
+        inv_xd[k] = ix
+        d_inv_xd[k] = -xdd * ix * ix * ix
+        a_in[k] = ai
+        a_out[k] = ao
+        acc[k] = math.sqrt(ai * ai + ao * ao)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

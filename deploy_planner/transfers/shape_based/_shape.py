@@ -40,18 +40,18 @@ def shape_geometry(x, psi, o1, o2, a_s):
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def shape_geometry_sc(x, sth, cth, psi, o1, o2, a_s):
     """shape_geometry with sin and cos of theta = psi x given (sth, cth)."""
-    return _geometry(x, sth, cth, psi, o1, o2, a_s, False)
+    return _geometry(x, sth, cth, psi, o1, o2, a_s, 0)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _geometry(x, sth, cth, psi, o1, o2, a_s, small):
-    """shape_geometry_sc; small (a constant after inlining): atan, sin and cos of the
-    declinations by the call-free series of _series (all |delta| <= SMALL_ANGLE)."""
+def _geometry(x, sth, cth, psi, o1, o2, a_s, tier):
+    """shape_geometry_sc; tier (a constant after inlining) 0: libm atan, sin, cos;
+    1-3: the call-free series of _series (all |delta| <= TIER_BOUND[tier])."""
     g1, _, a1, a2, a3, b0, b1, b2, b3 = orbit_core(sth * o1[6] - cth * o1[7], cth * o1[6] + sth * o1[7], o1)
     g2, _, e1, e2, e3, f0, f1, f2, f3 = orbit_core(sth * o2[6] - cth * o2[7], cth * o2[6] + sth * o2[7], o2)
-    if small:
-        a0 = atan_small(g1)
-        e0 = atan_small(g2)
+    if tier > 0:
+        a0 = atan_small(g1, tier)
+        e0 = atan_small(g2, tier)
     else:
         a0 = math.atan(g1)
         e0 = math.atan(g2)
@@ -83,8 +83,8 @@ def _geometry(x, sth, cth, psi, o1, o2, a_s, small):
     s2 = b2 + c0 * ds2 + 2.0 * c1 * ds1 + c2 * ds0
     s3 = b3 + c0 * ds3 + 3.0 * c1 * ds2 + 3.0 * c2 * ds1 + c3 * ds0
     # eqs. 2.33-2.35
-    if small:
-        sd, cd = sin_cos_small(d0)
+    if tier > 0:
+        sd, cd = sin_cos_small(d0, tier)
     else:
         sd = math.sin(d0)
         cd = math.cos(d0)
@@ -140,8 +140,8 @@ def shape_point_sc(mu, x, sth, cth, psi, o1, o2, a_s):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def shape_point_small(mu, x, sth, cth, psi, o1, o2, a_s):
+def shape_point_small(mu, x, sth, cth, psi, o1, o2, a_s, tier):
     """(xdot^2, xddot, T_in/m, T_out/m) of shape_point_sc with the series of _series
-    (no libm call); valid when every declination is within SMALL_ANGLE (see arc_nodes)."""
-    s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = _geometry(x, sth, cth, psi, o1, o2, a_s, True)
+    (no libm call); valid when every declination is within TIER_BOUND[tier] (see arc_nodes)."""
+    s0, s1, s2, s3, d0, d1, d2, d3, r0, r1, r2, r3, z0, z1, z2 = _geometry(x, sth, cth, psi, o1, o2, a_s, tier)
     return shape_dynamics(mu, psi, s0, s1, r0, r1, r2, r3, z0, z1, z2)
