@@ -276,7 +276,7 @@ def test_seed001_cases_fronts(name):
     is reported; bound: a non-empty, consistent, feasible front."""
     _, plans, info = _run(name, 0)
     F = _front(plans)
-    _report(name, evaluations=info.n_evaluations, wall_s=info.wall_time_s, front=F.tolist(),
+    _report(name, evaluations=info.n_evaluations, wall_s=info.wall_time_s, front_points=F.tolist(),
             **{k: v for k, v in _summary(plans).items() if k != "orders"})
     assert F.shape[0] >= 1
 
