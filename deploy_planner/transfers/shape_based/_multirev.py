@@ -29,6 +29,7 @@ from ...astro.sun import sun_direction
 from ..leg import NOT_CONVERGED, OK, PROPELLANT_EXHAUSTED, THRUST_LIMIT
 from ._arc import arc_integrate, arc_setup
 from ._j2 import raan_gap, raan_rate_mee, rotate_raan_mee
+from ._shadow import shadow_points_near
 
 N_REC = 19
 ETA_RTOL = 1e-4  # default |peak - T| / T accepted by the eta solve [-]
@@ -71,18 +72,22 @@ def _arc_peak(mu, mee_a, mee_b, isp, mass, backward, w):
 
 
 @njit(cache=True, nogil=True)
-def _candidate(mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp, mass, w, mee_k):
+def _candidate(mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp, mass, w, mee_k,
+               has_guess, g_in, g_out):
     """Arc between the current orbit and the intermediate orbit at eta.
 
     cur: current MEE (its L is where the arc starts, forward, or ends, backward);
     far: MEE of the far end of the whole transfer. end_l: L imposed on the far
     orbit when eta = 1 (nan: free, eclipse point). Fills mee_k (L included).
-    Returns (status, tof, m0, m1, peak, l_exit): l_exit the eclipse exit
-    (forward) / entry (backward) on mee_k, where the next arc begins.
+    has_guess, g_in, g_out: eclipse entry and exit [rad] of a nearby orbit (the
+    last one evaluated), the start of their Newton refinement (_shadow).
+    Returns (status, tof, m0, m1, peak, l_exit, l_in, l_out, has): l_exit the
+    eclipse exit (forward) / entry (backward) on mee_k, where the next arc begins;
+    l_in, l_out, has the eclipse entry, exit and whether there is one.
     """
     for j in range(5):
         mee_k[j] = cur[j] + eta * (far[j] - cur[j])
-    l_in, l_out, has = shadow_points(mee_k, sun, radius, use_eclipse, cur[5])
+    l_in, l_out, has = shadow_points_near(mee_k, sun, radius, use_eclipse, cur[5], has_guess, g_in, g_out)
     if backward:
         mee_k[5] = l_out
         nxt = l_in
@@ -96,7 +101,7 @@ def _candidate(mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp
         st, tof, m0, m1, peak = _arc_peak(mu, mee_k, cur, isp, mass, True, w)
     else:
         st, tof, m0, m1, peak = _arc_peak(mu, cur, mee_k, isp, mass, False, w)
-    return st, tof, m0, m1, peak, nxt
+    return st, tof, m0, m1, peak, nxt, l_in, l_out, has
 
 
 @njit(cache=True, nogil=True)
@@ -156,6 +161,10 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
     l3 = 0.0
     l4 = 0.0
     n_hist = 0
+    # eclipse entry and exit of the last orbit evaluated: the next one's first guess
+    sh_has = False
+    sh_in = 0.0
+    sh_out = 0.0
     n_eval = 0
     # aim at the middle of the accepted band [T (1 - eta_rtol), T]
     target = thrust * (1.0 - 0.5 * eta_rtol)
@@ -188,9 +197,14 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         done = False
         found = False
         for it in range(ETA_MAX_ITER):
-            st, tof, m0, m1, peak, nxt = _candidate(mu, cur, far, eta, sun, radius, use_eclipse,
-                                                    end_l, backward, isp, m, w, mee_k)
+            st, tof, m0, m1, peak, nxt, l_in, l_out, has = _candidate(
+                mu, cur, far, eta, sun, radius, use_eclipse, end_l, backward, isp, m, w, mee_k,
+                sh_has, sh_in, sh_out)
             n_eval += 1
+            if has:
+                sh_has = True
+                sh_in = l_in
+                sh_out = l_out
             g = peak - target if st == OK else np.inf
             if st == OK and peak <= thrust:
                 lo = eta
