@@ -279,3 +279,18 @@ def test_consistency_checker_detects_errors():
     plan2.duration += 0.01
     msgs = check_plan(plan2, man)
     assert any("propellant" in m for m in msgs) and any("duration" in m for m in msgs)
+
+
+def test_seed000_table_4_14_route_totals_shape_based():
+    """Regression guard (the full comparison is in test/validation): seed 000's §4.4.1 fastest
+    route (order [1..6], Table 4.14 a_d, i_d) costs 10.70 kg / 391.648 d in the seed; the
+    shape-based route model gives 10.709 kg / 384.82 d (docs/routing_validation.md)."""
+    from pathlib import Path
+
+    from deploy_planner.planning import load_scenario
+    man, cons = load_scenario(Path(__file__).resolve().parents[2] / "scenarios" / "seed000_4_4_1_leo6.yaml")
+    model = RouteModel(man, cons)
+    X = np.column_stack([[1.0948, 1.0326, 1.0375, 1.3000, 1.0314, 1.2698],
+                         [66.44, 66.60, 66.54, 66.71, 66.37, 67.63]]).reshape(1, -1)
+    T = model.totals(model.advance(model.initial_state(), [[0, 1, 2, 3, 4, 5]], X)[0])[0]
+    assert T[0] == pytest.approx(10.709, abs=0.01) and T[1] == pytest.approx(384.82, abs=0.1)
