@@ -57,12 +57,13 @@ class Probe:
             return set(node_names) <= names
         self.spin_until(ok, timeout_s, f"{node_names} writing {topic.name}")
 
-    def publish(self, topic, text, ack_s=10.0):
+    def publish(self, topic, text, ack_s=10.0, ack=True):
         pub = self.publisher(topic)
         msg = String()
         msg.data = text
         pub.publish(msg)
-        assert pub.wait_for_all_acked(Duration(seconds=ack_s)), f"no ack on {topic.name}"
+        if ack:
+            assert pub.wait_for_all_acked(Duration(seconds=ack_s)), f"no ack on {topic.name}"
         self.executor.spin_once(timeout_sec=0)
 
     def close(self):

@@ -1,0 +1,156 @@
+"""Hostile documents and bursts of manifests through the live planner; a killed recorder."""
+import json
+import os
+import signal
+import time
+
+import pytest
+
+import msg_adapters
+from deploy_planner.recording import read_truncated
+from msg_adapters import topics as T
+
+from .helpers import scenario, texts
+
+
+def hostile(n):
+    """n rejected (topic, text) pairs derived from valid documents, and their expected paths."""
+    m, c = scenario(4, 1)
+    mdoc, cdoc = json.loads(msg_adapters.encode(m)), json.loads(msg_adapters.encode(c))
+    edits = [
+        lambda d: d.pop("start_epoch"), lambda d: d.update(extra=1),
+        lambda d: d["vehicle"].update(isp=-1), lambda d: d["satellites"][0]["orbit"].update(e=1.5),
+        lambda d: d["satellites"][1].update(mass="5"), lambda d: d.update(schema="manifest@9"),
+        lambda d: d["start_orbit"].update(a=0.5), lambda d: d["satellites"].append(d["satellites"][0]),
+    ]
+    cedits = [lambda d: d.update(penalty_factor=0), lambda d: d.update(max_mission_days="x"),
+              lambda d: d.update(bogus=True)]
+    out = []
+    for k in range(n):
+        if k % 5 == 4:
+            topic, text = T.MANIFEST, "{not json" + str(k)
+        elif k % 5 == 3:
+            d = json.loads(json.dumps(cdoc))
+            cedits[k % len(cedits)](d)
+            topic, text = T.CONSTRAINTS, json.dumps(d)
+        else:
+            d = json.loads(json.dumps(mdoc))
+            edits[k % len(edits)](d)
+            d["id"] = f"hostile-{k}"
+            topic, text = T.MANIFEST, json.dumps(d)
+        try:
+            msg_adapters.decode(text, expected=topic.schema)
+        except msg_adapters.DecodeError as exc:
+            out.append((topic, text, exc.path))
+            continue
+        raise AssertionError(f"edit {k} left a valid document")
+    return out
+
+
+def _start_planner(nodes, probe, **params):
+    nodes.start("planner", params=params)
+    probe.wait_readers(T.MANIFEST, ["planner"], 60)
+    probe.wait_readers(T.CONSTRAINTS, ["planner"], 60)
+
+
+def _check_hostile(nodes, probe, n):
+    _start_planner(nodes, probe, remote_evaluation=False)
+    cases = hostile(n)
+    for topic, text, _ in cases:
+        probe.publish(topic, text)
+    probe.spin_until(lambda: len(probe.got[T.ERRORS.name]) >= len(cases), 60, "one error per document")
+    probe.spin_for(0.5)
+    errors = probe.docs(T.ERRORS.name)
+    assert len(errors) == len(cases)
+    # one error per document, naming its field (order across topics is not guaranteed)
+    from collections import Counter
+    assert Counter((e["topic"], e["path"], e["raw"]) for e in errors) == \
+        Counter((t.name, path, text[:1024]) for t, text, path in cases)
+    assert {e["node"] for e in errors} == {"planner"}
+    # still serving: a valid scenario is planned
+    m, c = scenario(4, 2, manifest_id="after-hostile")
+    mt, ct = texts(m, c)
+    probe.publish(T.CONSTRAINTS, ct)
+    probe.publish(T.MANIFEST, mt)
+    probe.spin_until(lambda: any(d["manifest_id"] == "after-hostile" for d in probe.docs(T.PLAN.name)),
+                     30, "a plan after the hostile documents")
+
+
+@pytest.mark.timeout(120)
+def test_hostile_documents_each_get_one_error(nodes, probe):
+    _check_hostile(nodes, probe, 200)
+
+
+@pytest.mark.validate
+@pytest.mark.timeout(900)
+def test_hostile_documents_large(nodes, probe):
+    _check_hostile(nodes, probe, 5000)
+
+
+def _burst(nodes, probe, n, policy):
+    _start_planner(nodes, probe, remote_evaluation=False, on_new_manifest=policy, settle_s=0.0)
+    m, c = scenario(4, 1)
+    probe.publish(T.CONSTRAINTS, msg_adapters.encode(c))
+    ids = [f"burst-{k}" for k in range(n)]
+    from dataclasses import replace
+    for mid in ids:
+        probe.publish(T.MANIFEST, msg_adapters.encode(replace(m, id=mid)))
+
+    def terminal():
+        return {d["run_id"].split(".")[0]: d["state"] for d in probe.docs(T.STATUS.name)
+                if d["state"] in ("finished", "aborted")}
+    probe.spin_until(lambda: len(terminal()) >= n, 60 + n * 0.5, "a terminal status per manifest")
+    probe.spin_for(0.3)
+    states = terminal()
+    assert sorted(states) == sorted(i.replace("-", "_") for i in ids) or sorted(states) == sorted(ids)
+    planned = {d["manifest_id"] for d in probe.docs(T.PLAN.name)}
+    finished = {k for k, s in states.items() if s == "finished"}
+    assert planned == finished
+    return states
+
+
+@pytest.mark.timeout(150)
+def test_burst_of_manifests_queue_policy(nodes, probe):
+    states = _burst(nodes, probe, 25, "queue")
+    assert set(states.values()) == {"finished"}
+
+
+@pytest.mark.timeout(150)
+def test_burst_of_manifests_cancel_running(nodes, probe):
+    states = _burst(nodes, probe, 12, "cancel_running")
+    assert states["burst-11"] == "finished"
+
+
+@pytest.mark.validate
+@pytest.mark.timeout(1800)
+def test_burst_of_manifests_large(nodes, probe):
+    states = _burst(nodes, probe, 1000, "queue")
+    assert set(states.values()) == {"finished"}
+
+
+@pytest.mark.timeout(90)
+def test_recorder_sigkill_leaves_readable_chunks(nodes, probe, tmp_path):
+    bag = tmp_path / "killed.mcap"
+    nodes.start("recorder", params={"bag_path": str(bag), "flush_period_s": 0.2})
+    probe.wait_readers(T.STATUS, ["recorder"], 60)
+    m, _ = scenario()
+    probe.publish(T.MANIFEST, msg_adapters.encode(m))
+    pub = probe.publisher(T.STATUS)
+    probe.spin_until(lambda: pub.get_subscription_count() >= 2, 30, "recorder matched on status")
+    sent = []
+    for k in range(300):
+        text = json.dumps({"schema": "status@1", "run_id": "r", "state": "running", "generation": k,
+                           "evaluations": 0, "front_size": 0})
+        probe.publish(T.STATUS, text, ack=False)  # keep_last 10 writer: pace by our own reader
+        sent.append(text)
+        probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")
+    probe.spin_for(1.0)  # > flush period: everything sent is in complete chunks
+    nodes.kill("recorder")
+    msgs = read_truncated(bag)
+    status = [x.text for x in msgs if x.topic == T.STATUS.name]
+    # the keep_last 10 writer may drop a few samples at the very start while the recorder opens
+    # its bag; what was recorded reads back as a gap-free, in-order run of what was sent
+    assert len(status) >= 250, len(status)
+    start = sent.index(status[0])
+    assert status == sent[start:start + len(status)]
+    assert [x.topic for x in msgs][0] == T.MANIFEST.name
