@@ -17,9 +17,10 @@ Leg kinds (seed 001 §3.3, docs/routing.md "Leg type"):
 NONE       same orbit, no slot to reach: release at once
 PHASING    same orbit, slot to reach: phasing manoeuvre only
 DIRECT     different orbit, same plane node: one transfer (Lambert /
-           low-thrust Edelbaum)
+           low thrust at the run's fidelity)
 J2_DRIFT   RAAN differs: two-leg J2-exploiting transfer (seed 000 §3.2/§4.2)
 RENDEZVOUS Lambert arriving at the target body itself (heliocentric GTOC5)
+SKIPPED    n of N: a satellite after the n-th of an order, not carried (no leg)
 ========== ===============================================================
 
 The low-thrust kernels call :mod:`deploy_planner.transfers.low_thrust`,
