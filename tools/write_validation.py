@@ -174,7 +174,10 @@ run. Long reference checks are pytest tests marked `validate`
 
 Other models keep their own validation pages, with the commands that measure
 them: [Lambert](lambert.md), [shape-based low thrust](shape_based.md),
-[analytical laws](analytical_laws.md), [optimisers](optimisers.md).
+[low-thrust strategies](low_thrust_strategies.md), [analytical laws](analytical_laws.md),
+[optimisers](optimisers.md), and the routing case studies of seeds 000 and 001
+(GTOC5, §4.4, chapter 5, seed 001 cases): [routing_validation.md](routing_validation.md)
+(`test/validation/`, run by `make validate`).
 
 ## Phasing on one orbit (seed 000 §3.3, eq. 3.3; Table 4.9)
 
