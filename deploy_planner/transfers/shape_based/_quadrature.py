@@ -45,14 +45,14 @@ KINK_SAMPLES = 32
 
 
 def _lagrange_weights():
-    """Cubic-interpolation weights (3, 4, KINK_SAMPLES): interval offset, node, sample."""
-    w = np.empty((3, 4, KINK_SAMPLES))
+    """Cubic-interpolation weights (3, KINK_SAMPLES, 4): interval offset, sample, node."""
+    w = np.empty((3, KINK_SAMPLES, 4))
     for off in range(3):
         for m in range(KINK_SAMPLES):
             t = off + (m + 0.5) / KINK_SAMPLES
             a = t * (t - 1.0)
             b = (t - 2.0) * (t - 3.0)
-            w[off, :, m] = (-b * (t - 1.0) / 6.0, t * b / 2.0, -a * (t - 3.0) / 2.0, a * (t - 2.0) / 6.0)
+            w[off, m] = (-b * (t - 1.0) / 6.0, t * b / 2.0, -a * (t - 3.0) / 2.0, a * (t - 2.0) / 6.0)
     return w
 
 
@@ -66,36 +66,21 @@ def _kink(a_in, a_out, acc, k):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _sub_quadrature(h, k, a_in, a_out, inv_xd, buf):
-    """int over interval k of |T/m| / xdot from cubic interpolants of the components.
-
-    buf (KINK_SAMPLES,) work: the samples are computed in a loop without a
-    reduction (vectorised), then summed in order.
-    """
+def _sub_quadrature(h, k, a_in, a_out, inv_xd):
+    """int over interval k of |T/m| / xdot from cubic interpolants of the components."""
     n = a_in.shape[0]
     j0 = min(max(k - 1, 0), n - 4)
     wk = _W4[k - j0]
-    p0, p1, p2, p3 = a_in[j0], a_in[j0 + 1], a_in[j0 + 2], a_in[j0 + 3]
-    q0, q1, q2, q3 = a_out[j0], a_out[j0 + 1], a_out[j0 + 2], a_out[j0 + 3]
-    r0, r1, r2, r3 = inv_xd[j0], inv_xd[j0 + 1], inv_xd[j0 + 2], inv_xd[j0 + 3]
-    for m in range(KINK_SAMPLES):
-        w0, w1, w2, w3 = wk[0, m], wk[1, m], wk[2, m], wk[3, m]
-        ai = 0.0 + w0 * p0
-        ai += w1 * p1
-        ai += w2 * p2
-        ai += w3 * p3
-        ao = 0.0 + w0 * q0
-        ao += w1 * q1
-        ao += w2 * q2
-        ao += w3 * q3
-        ix = 0.0 + w0 * r0
-        ix += w1 * r1
-        ix += w2 * r2
-        ix += w3 * r3
-        buf[m] = math.sqrt(ai * ai + ao * ao) * ix
     acc = 0.0
     for m in range(KINK_SAMPLES):
-        acc += buf[m]
+        ai = 0.0
+        ao = 0.0
+        ix = 0.0
+        for j in range(4):
+            ai += wk[m, j] * a_in[j0 + j]
+            ao += wk[m, j] * a_out[j0 + j]
+            ix += wk[m, j] * inv_xd[j0 + j]
+        acc += math.sqrt(ai * ai + ao * ao) * ix
     return acc * h / KINK_SAMPLES
 
 
@@ -117,13 +102,10 @@ def dv_cumulative(h, a_in, a_out, acc, inv_xd, g, out):
     # four-point stencils of the neighbouring intervals: redo k-1, k, k+1. The
     # end intervals are not tested: |T| = 0 at x = 0, 1 by construction.
     last = -2
-    buf = np.empty(0)
     for k in range(1, n - 2):
         if _kink(a_in, a_out, acc, k):
-            if last == -2:
-                buf = np.empty(KINK_SAMPLES)
             for j in range(max(k - 1, last + 1), k + 2):
-                out[j + 1] = _sub_quadrature(h, j, a_in, a_out, inv_xd, buf)
+                out[j + 1] = _sub_quadrature(h, j, a_in, a_out, inv_xd)
             last = k + 1
     out[0] = 0.0
     for k in range(1, n):
