@@ -82,3 +82,21 @@ def test_node_masses_series_and_libm_agree():
         out = node_masses(arr, 3500.0, 100.0, True, np.empty(50))
         ref = 100.0 * np.exp((arr[-1] - arr) / (3500.0 * 9.80665e-3))
         assert np.allclose(out, ref, rtol=4e-16, atol=0.0)
+
+
+def test_series_loop_flags_the_same_unflyable_shapes():
+    """BAD_INPUT from the series loop (checked after the loop) where a node has xdot^2 <= 0."""
+    from deploy_planner.transfers.leg import BAD_INPUT
+    k1 = np.array([1.3 * R_EARTH, 0.1, 30 * D, 10 * D, 20 * D, 0.0])
+    k2 = np.array([2.6 * R_EARTH, 0.3, 30 * D, 10 * D, 25 * D, 300 * D])
+    frame, psi, o1, o2, st = arc_setup(MU_EARTH, kep_to_cart(MU_EARTH, k1), kep_to_cart(MU_EARTH, k2))
+    assert st == OK and (o1[8] + o2[8]) < 1e-9  # coplanar: series path for any a_s below
+    n = 50
+    w = np.empty((7, n))
+    seen = set()
+    for a_s in np.linspace(-900.0, 900.0, 61):
+        bad = any(not (shape_point(MU_EARTH, k / (n - 1), psi, o1, o2, a_s)[0] > 0.0) for k in range(n))
+        got = arc_nodes(MU_EARTH, psi, o1, o2, a_s, w[0], w[1], w[2], w[3], w[4])
+        assert got == (BAD_INPUT if bad else OK), a_s
+        seen.add(bad)
+    assert seen == {True, False}
