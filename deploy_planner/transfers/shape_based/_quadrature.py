@@ -57,6 +57,7 @@ def _lagrange_weights():
 
 
 _W4 = _lagrange_weights()
+_W4T = np.ascontiguousarray(np.transpose(_W4, (0, 2, 1)))  # (3, 4, KINK_SAMPLES)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -85,11 +86,43 @@ def _sub_quadrature(h, k, a_in, a_out, inv_xd):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _sub_quadrature_buf(h, k, a_in, a_out, inv_xd, buf):
+    """_sub_quadrature (the same arithmetic, bit-identical) with the samples first
+    stored in buf (>= KINK_SAMPLES,) by a loop without a reduction (vectorised), then
+    summed in order."""
+    n = a_in.shape[0]
+    j0 = min(max(k - 1, 0), n - 4)
+    wk = _W4T[k - j0]
+    p0, p1, p2, p3 = a_in[j0], a_in[j0 + 1], a_in[j0 + 2], a_in[j0 + 3]
+    q0, q1, q2, q3 = a_out[j0], a_out[j0 + 1], a_out[j0 + 2], a_out[j0 + 3]
+    r0, r1, r2, r3 = inv_xd[j0], inv_xd[j0 + 1], inv_xd[j0 + 2], inv_xd[j0 + 3]
+    for m in range(KINK_SAMPLES):
+        w0, w1, w2, w3 = wk[0, m], wk[1, m], wk[2, m], wk[3, m]
+        ai = 0.0 + w0 * p0
+        ai += w1 * p1
+        ai += w2 * p2
+        ai += w3 * p3
+        ao = 0.0 + w0 * q0
+        ao += w1 * q1
+        ao += w2 * q2
+        ao += w3 * q3
+        ix = 0.0 + w0 * r0
+        ix += w1 * r1
+        ix += w2 * r2
+        ix += w3 * r3
+        buf[m] = math.sqrt(ai * ai + ao * ao) * ix
+    acc = 0.0
+    for m in range(KINK_SAMPLES):
+        acc += buf[m]
+    return acc * h / KINK_SAMPLES
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def dv_cumulative(h, a_in, a_out, acc, inv_xd, g, out):
     """Cumulative int |T/m| / xdot dx over the grid (n >= 4) into out; returns the total.
 
     a_in, a_out, acc = |T/m| [km/s^2], inv_xd [s] at the nodes; g (n,) holds
-    |T/m| / xdot.
+    |T/m| / xdot (overwritten when a kink is found and n >= KINK_SAMPLES: work array).
     Smooth intervals use the four-point rule on g; intervals where the thrust
     direction turns by more than KINK_TURN use a midpoint rule of KINK_SAMPLES
     points on the cubic interpolants of a_in, a_out and inv_xd.
@@ -105,7 +138,10 @@ def dv_cumulative(h, a_in, a_out, acc, inv_xd, g, out):
     for k in range(1, n - 2):
         if _kink(a_in, a_out, acc, k):
             for j in range(max(k - 1, last + 1), k + 2):
-                out[j + 1] = _sub_quadrature(h, j, a_in, a_out, inv_xd)
+                if n >= KINK_SAMPLES:  # g is no longer needed: the samples' work array
+                    out[j + 1] = _sub_quadrature_buf(h, j, a_in, a_out, inv_xd, g)
+                else:
+                    out[j + 1] = _sub_quadrature(h, j, a_in, a_out, inv_xd)
             last = k + 1
     out[0] = 0.0
     for k in range(1, n):
