@@ -11,7 +11,7 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-BENCHES = ["bench_lambert.py", "bench_shape_based.py", "bench_routing.py"]
+BENCHES = ["bench_lambert.py", "bench_shape_based.py", "bench_routing.py", "bench_nodes.py"]
 
 
 def main() -> int:

@@ -4,7 +4,9 @@
 runs until Ctrl-C (or SIGTERM), then stops every child with SIGINT (SIGKILL
 after a grace period). Children inherit ROS_DOMAIN_ID and
 ROS_AUTOMATIC_DISCOVERY_RANGE. ``--composed`` runs them in one process
-instead (``deploy_planner.nodes.launch``).
+instead (``deploy_planner.nodes.launch``). Each evaluator process evaluates its share of
+a batch on ``--evaluator-workers`` threads (default: the machine's cores divided among the
+evaluators, at least 1), so that N evaluators on one machine do not oversubscribe it.
 """
 import os
 import signal
@@ -20,8 +22,18 @@ def add_arguments(parser):
     parser.add_argument("--bag-dir", default="bags", help="recorder bag directory")
     parser.add_argument("--no-recorder", action="store_true")
     parser.add_argument("--composed", action="store_true", help="all nodes in one process")
+    parser.add_argument("--evaluator-workers", type=int, default=None, metavar="N",
+                        help="threads per evaluator process (default: cores / evaluators, at least 1)")
     parser.add_argument("-p", "--param", action="append", default=[], metavar="NODE:NAME:=VALUE",
                         help="node parameter, e.g. planner:eval_timeout_s:=2.0 (repeatable)")
+
+
+def evaluator_workers(args) -> int:
+    """Threads per evaluator process: ``--evaluator-workers``, else cores / evaluators."""
+    n = getattr(args, "evaluator_workers", None)
+    if n is not None:
+        return max(1, int(n))
+    return max(1, (os.cpu_count() or 1) // max(1, args.evaluators))
 
 
 def commands(args):
@@ -44,7 +56,8 @@ def commands(args):
     out = [("planner", py + ["deploy_planner.nodes.planner"] + ros("planner"))]
     for k in range(args.evaluators):
         name = f"evaluator_{k + 1}"
-        out.append((name, py + ["deploy_planner.nodes.evaluator"] + ros(name, ["-r", f"__node:={name}"])))
+        extra = ["-r", f"__node:={name}", "-p", f"workers:={evaluator_workers(args)}"]
+        out.append((name, py + ["deploy_planner.nodes.evaluator"] + ros(name, extra)))
     out.append(("scheduler", py + ["deploy_planner.nodes.scheduler"] + ros("scheduler")))
     if not args.no_recorder:
         out.append(("recorder", py + ["deploy_planner.nodes.recorder"]

@@ -4,6 +4,7 @@ from __future__ import annotations
 import hashlib
 import re
 import sys
+import time
 from typing import Callable, Optional
 
 import rclpy
@@ -76,6 +77,34 @@ def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, ra
     rep = msg_adapters.report(exc, topic, raw, node=node.get_name())
     node.get_logger().warning(f"rejected message on {topic}: {rep.path}: {rep.reason}")
     publisher.publish(string(msg_adapters.encode(rep)))
+
+
+def warm_up() -> float:
+    """Load (or compile) the leg and route kernels before the first real batch; seconds spent.
+
+    A fresh process pays about 1 s (warm numba cache) the first time it evaluates a
+    route of each leg family; a node calls this in its worker thread at start so that the
+    first planning run does not (docs/operations.md, "Evaluation protocol"). Tiny plans:
+    impulsive, low thrust with analytical and with shape-based legs, one thread each.
+    """
+    from ..model import Constraints, Manifest, Orbit, Satellite, Vehicle
+    from ..planning import plan
+
+    t0 = time.perf_counter()
+    sats = (Satellite("1", 5.0, Orbit(a=1.06, e=0.01, i=67.0, raan=10.0, argp=5.0)),
+            Satellite("2", 5.0, Orbit(a=1.07, e=0.02, i=66.0, raan=8.0)))
+    for propulsion, fidelity in (("impulsive", None), ("low_thrust", "analytical"),
+                                 ("low_thrust", "shape_based")):
+        low = propulsion == "low_thrust"
+        vehicle = Vehicle(dry_mass=50.0, propellant=20.0, isp=3500.0 if low else 320.0,
+                          thrust=0.5 if low else 0.0, propulsion=propulsion)
+        manifest = Manifest(id="warm_up", vehicle=vehicle, start_orbit=Orbit(a=1.05, e=0.02, i=66.0),
+                            start_epoch="2025-01-01T00:00:00Z", satellites=sats)
+        opt = {"algorithm": "mopso", "mopso": {"n_particles": 4, "n_generations": 1}, "workers": 1}
+        if fidelity:
+            opt["low_thrust"] = {"fidelity": fidelity}
+        plan(manifest, Constraints(optimiser=opt), seed=0)
+    return time.perf_counter() - t0
 
 
 def restore_sigint() -> None:

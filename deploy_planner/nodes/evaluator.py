@@ -9,16 +9,23 @@ planning). The problem of a request is found from its run id
 worker thread; several evaluators share a run (the planner splits each batch,
 docs/operations.md). Give each instance a distinct node name
 (``--ros-args -r __node:=evaluator_2``).
+
+Latency (docs/operations.md, "Evaluation protocol"): the worker first loads the
+kernels (``warm_up``), and builds a run's problem as soon as its manifest arrives,
+so that the first batch of a run costs what every other batch costs. Readiness
+and counters go to /diagnostics (message ``ready`` once warm).
 """
 from __future__ import annotations
 
 import collections
+import dataclasses
 import queue
 import re
 import threading
 import time
 from typing import Optional
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from std_msgs.msg import String
 
@@ -27,7 +34,9 @@ from msg_adapters import topics as T
 
 from ..routing.problem import DeploymentProblem
 from . import remote
-from ._common import INPUT_DEPTH, declare, digest, parse_run_id, publish_error, qos, run, string
+from ..model import Constraints
+from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_error, qos, run, string,
+                      warm_up)
 
 _REQUEST_ID = re.compile(r'"request_id"\s*:\s*"((?:[^"\\]|\\.){1,256})"')
 
@@ -41,6 +50,10 @@ class EvaluatorNode(Node):
         self.cache_size = declare(self, "problems_cached", 8, "route problems kept built")
         self.wait_s = declare(self, "document_wait_s", 3.0,
                               "how long a request waits for its manifest/constraints to arrive")
+        self.warm = declare(self, "warm_up", True, "load the leg kernels at start, before serving")
+        self.workers = declare(self, "workers", 0, "threads per batch for shape-based legs "
+                               "(0: the constraints' optimiser.workers, else the machine's cores)")
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_result = self.create_publisher(String, T.EVAL_RESULT.name, qos(T.EVAL_RESULT))
         self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
@@ -52,8 +65,13 @@ class EvaluatorNode(Node):
         self._manifests: "collections.OrderedDict[str, str]" = collections.OrderedDict()
         self._constraints: "collections.OrderedDict[str, str]" = collections.OrderedDict({digest(""): ""})
         self._problems: "collections.OrderedDict[tuple, DeploymentProblem]" = collections.OrderedDict()
-        self._jobs: "queue.Queue[Optional[str]]" = queue.Queue()
+        self._jobs: "queue.Queue[Optional[object]]" = queue.Queue()
         self.n_answered = 0
+        self.ready = threading.Event()
+        self.counters = collections.Counter()
+        self.busy_s = 0.0
+        self.warm_up_s = 0.0
+        self.create_timer(1.0, self._diagnostics)
         self._worker = threading.Thread(target=self._work, name="evaluator-worker", daemon=True)
         self._worker.start()
 
@@ -68,6 +86,9 @@ class EvaluatorNode(Node):
 
     def _on_manifest(self, msg: String) -> None:
         self._store(self._manifests, msg.data)  # validated when a request needs it
+        with self._docs:
+            latest_constraints = next(reversed(self._constraints))
+        self._jobs.put(("prepare", (digest(msg.data), latest_constraints)))
 
     def _on_constraints(self, msg: String) -> None:
         self._store(self._constraints, msg.data)
@@ -87,8 +108,14 @@ class EvaluatorNode(Node):
                 self._problems.move_to_end(key)
                 return self._problems[key]
             mtext, ctext = self._manifests[key[0]], self._constraints[key[1]]
+        return self._build(key, mtext, ctext)
+
+    def _build(self, key, mtext: str, ctext: str) -> DeploymentProblem:
         manifest = msg_adapters.decode_manifest(mtext)
-        constraints = msg_adapters.decode_constraints(ctext) if ctext else None
+        constraints = msg_adapters.decode_constraints(ctext) if ctext else Constraints()
+        if self.workers > 0:  # this host's threads, whatever the planner's constraints say
+            constraints = dataclasses.replace(
+                constraints, optimiser={**constraints.optimiser, "workers": int(self.workers)})
         problem = DeploymentProblem.from_manifest(manifest, constraints)
         with self._docs:
             self._problems[key] = problem
@@ -103,17 +130,43 @@ class EvaluatorNode(Node):
             return  # addressed to another evaluator: cheap skip without decoding the batch
         self._jobs.put(msg.data)
 
+    def _prepare(self, key) -> None:
+        """Build the problem of a (manifest, constraints) pair before its first request."""
+        with self._docs:
+            if key in self._problems or key[0] not in self._manifests or key[1] not in self._constraints:
+                return
+            mtext, ctext = self._manifests[key[0]], self._constraints[key[1]]
+        try:
+            self._build(key, mtext, ctext).heuristic()  # also loads the kernels it needs
+            self.counters["prepared"] += 1
+        except Exception:  # noqa: BLE001 - a bad document is reported when a request names it
+            pass
+
     def _work(self) -> None:
+        if self.warm:
+            try:
+                self.warm_up_s = warm_up()
+                self.get_logger().info(f"kernels loaded in {self.warm_up_s:.2f} s")
+            except Exception as exc:  # noqa: BLE001 - serving matters more than warming
+                self.get_logger().warning(f"warm-up failed: {exc!r}")
+        self.ready.set()
+        self._diagnostics()
         while True:
             text = self._jobs.get()
             if text is None:
                 return
+            if isinstance(text, tuple):
+                self._prepare(text[1])
+                continue
+            t0 = time.perf_counter()
             try:
                 self._answer(text)
             except msg_adapters.DecodeError as exc:
                 publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name, text)
             except Exception as exc:  # noqa: BLE001 - one bad batch must not stop the node
                 self.get_logger().error(f"evaluation failed: {exc!r}")
+            finally:
+                self.busy_s += time.perf_counter() - t0
 
     def _answer(self, text: str) -> None:
         req = msg_adapters.decode_eval_request(text)
@@ -133,6 +186,22 @@ class EvaluatorNode(Node):
                                       evaluator=self.get_name())
         self.pub_result.publish(string(msg_adapters.encode(res)))
         self.n_answered += 1
+        self.counters["rows"] += len(req.candidates)
+
+    def _diagnostics(self) -> None:
+        ready = self.ready.is_set()
+        st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f"deploy_planner/{self.get_name()}",
+                              message="ready" if ready else "warming up", hardware_id="")
+        values = {"answered": self.n_answered, "busy_s": f"{self.busy_s:.3f}",
+                  "warm_up_s": f"{self.warm_up_s:.3f}", "queued": self._jobs.qsize(), **self.counters}
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+        arr = DiagnosticArray()
+        arr.header.stamp = self.get_clock().now().to_msg()
+        arr.status = [st]
+        try:
+            self.pub_diag.publish(arr)
+        except Exception:  # noqa: BLE001 - the node may be shutting down
+            pass
 
     def close(self) -> None:
         self._jobs.put(None)

@@ -35,7 +35,7 @@ from msg_adapters import topics as T
 from ..model import Constraints, ModelError
 from ..planning import optimiser_settings, plan
 from . import remote
-from ._common import (INPUT_DEPTH, declare, make_run_id, publish_error, qos, run, string)
+from ._common import (INPUT_DEPTH, declare, make_run_id, publish_error, qos, run, string, warm_up)
 
 POLICIES = ("queue", "cancel_running")
 
@@ -90,6 +90,8 @@ class PlannerNode(Node):
                                 "delay between a manifest and its run, for its constraints to arrive")
         self.status_period_s = declare(self, "status_period_s", 0.1,
                                        "shortest interval between two running status messages")
+        self.warm = declare(self, "warm_up", True, "load the route kernels at start, before the first run")
+        self.warm_up_s = 0.0
 
         self.pub_plan = self.create_publisher(String, T.PLAN.name, qos(T.PLAN))
         self.pub_status = self.create_publisher(String, T.STATUS.name, qos(T.STATUS))
@@ -225,6 +227,12 @@ class PlannerNode(Node):
         return job
 
     def _work(self) -> None:
+        if self.warm:
+            try:
+                self.warm_up_s = warm_up()
+                self.get_logger().info(f"kernels loaded in {self.warm_up_s:.2f} s")
+            except Exception as exc:  # noqa: BLE001 - planning matters more than warming
+                self.get_logger().warning(f"warm-up failed: {exc!r}")
         while not self._stop.is_set():
             job = self._next_job()
             if job is None:
@@ -317,7 +325,8 @@ class PlannerNode(Node):
         st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f"deploy_planner/{self.get_name()}",
                               message="running" if running else "idle", hardware_id="")
         values = {"queued": queued, "run_id": running.run_id if running else "",
-                  "evaluators": len(self._evaluators()), **self.counters, **self.dispatcher.stats}
+                  "evaluators": len(self._evaluators()), "warm_up_s": f"{self.warm_up_s:.3f}",
+                  **self.counters, **self.dispatcher.stats}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         arr = DiagnosticArray()
         arr.header.stamp = self.get_clock().now().to_msg()

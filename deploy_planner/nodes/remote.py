@@ -224,7 +224,8 @@ class Dispatcher:
         self._cancel = threading.Event()
         self._warned_local = False
         self.stats = {"requests": 0, "results": 0, "duplicates": 0, "redispatched": 0,
-                      "local_rows": 0, "remote_rows": 0}
+                      "local_rows": 0, "remote_rows": 0, "batches": 0, "round_trip_s": 0.0,
+                      "last_round_trip_ms": 0.0}
 
     # evaluator bookkeeping ------------------------------------------------------------
     def live(self) -> List[str]:
@@ -307,6 +308,7 @@ class Dispatcher:
             return chunk.result
         n_chunks = max(1, min(len(names), n // max(1, self.min_chunk)))
         chunks = [_Chunk(part) for part in np.array_split(rows, n_chunks) if part.shape[0]]
+        t0 = time.perf_counter()
         for c, chunk in enumerate(chunks):
             self._dispatch(run_id, self._seq, c, chunk, names[c % len(names)])
         try:
@@ -316,7 +318,11 @@ class Dispatcher:
                 for chunk in chunks:
                     for rid in chunk.ids:
                         self._pending.pop(rid, None)
+        dt = time.perf_counter() - t0  # send + evaluate remotely + receive, the whole batch
         self.stats["remote_rows"] += n
+        self.stats["batches"] += 1
+        self.stats["round_trip_s"] += dt
+        self.stats["last_round_trip_ms"] = round(dt * 1e3, 3)
         return np.vstack([chunk.result for chunk in chunks])
 
     def _collect(self, run_id: str, chunks: List[_Chunk]) -> None:

@@ -1,0 +1,279 @@
+"""Node set benchmark: the seed 000 §4.4.1 scenario planned in-process, through one
+evaluator process and through two (fresh node sets on a loopback DDS domain).
+
+``python bench/bench_nodes.py`` (or ``run()``) prints, per setting, the planning wall
+time of each configuration, the ratios and the goals:
+
+* one evaluator at most 15 % slower than in-process (same threads per evaluation);
+* two evaluators at least 1.7x faster than one, on two cores (one thread each).
+
+Settings (the scenario's MOPSO budget, 20 particles x 30 generations, seed 0):
+
+* ``shape_based``: the scenario as written (shape-based low-thrust legs, ~ms per route);
+* ``analytical``: the same with ``optimiser.low_thrust.fidelity: analytical`` (~0.1 ms
+  per route: the in-process run is too fast for remote evaluation to pay off; this
+  setting shows the plumbing cost per round trip).
+
+Thread policies: ``threads=cores`` (in-process and a single evaluator split a batch over
+the machine's cores, as by default; two evaluators get cores/2 each, as ``deploy-ops up``
+gives them) and ``threads=1`` (every evaluation single-threaded: the setting the
+two-evaluator goal is about). Remote wall time is measured at a probe node from the
+planner's first ``running`` status to its ``finished`` status; the per-batch round trip
+and the evaluators' busy time come from /diagnostics. Node processes are started with
+``deploy-ops up``'s command lines, warm their kernels at start, and are stopped by pid.
+Each timed figure is the best of ``REPEATS`` runs (the first run of a node set is
+reported too).
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from types import SimpleNamespace
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, ROOT)
+os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(ROOT, ".numba_cache"))
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+os.environ.pop("ROS_STATIC_PEERS", None)
+
+SCENARIO = os.path.join(ROOT, "scenarios", "seed000_4_4_1_leo6.yaml")
+REPEATS = 2
+GOAL_ONE = 1.15   # one evaluator / in-process, at most
+GOAL_TWO = 1.7    # one evaluator / two evaluators, at least
+FIDELITIES = ("shape_based", "analytical")
+
+
+def _inputs(fidelity: str, workers, tag: str):
+    from deploy_planner.planning import load_scenario
+
+    m, c = load_scenario(SCENARIO)
+    opt = dict(c.optimiser, low_thrust={"fidelity": fidelity})
+    if workers is not None:
+        opt["workers"] = int(workers)
+    return dataclasses.replace(m, id=f"bench_{tag}"), dataclasses.replace(c, optimiser=opt)
+
+
+def in_process(fidelity: str, workers) -> list:
+    from deploy_planner.nodes._common import warm_up
+    from deploy_planner.planning import plan
+
+    warm_up()
+    m, c = _inputs(fidelity, workers, "local")
+    times = []
+    for _ in range(REPEATS):  # the whole call, as the node set's status-to-status time
+        t0 = time.perf_counter()
+        plan(m, c, seed=0)
+        times.append(time.perf_counter() - t0)
+    return times
+
+
+class NodeSet:
+    """Planner + N evaluator processes (``deploy-ops up`` command lines), a probe node."""
+
+    def __init__(self, n_evaluators: int, evaluator_workers: int, domain_id: int, logdir: str):
+        from deploy_planner.cli import up
+
+        args = SimpleNamespace(evaluators=n_evaluators, bag_dir="", no_recorder=True, composed=False,
+                               param=[], evaluator_workers=evaluator_workers)
+        self.names = [f"evaluator_{k + 1}" for k in range(n_evaluators)]
+        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+                   PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""), PYTHONUNBUFFERED="1")
+        self.procs = []
+        for label, argv in up.commands(args):
+            if label == "scheduler":
+                continue
+            if label == "planner":
+                argv = argv + (["-p"] if "--ros-args" in argv else ["--ros-args", "-p"]) + \
+                    ["evaluator_wait_s:=10.0"]
+            log = open(os.path.join(logdir, f"{label}.log"), "wb")  # noqa: SIM115
+            self.procs.append(subprocess.Popen(argv, env=env, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
+                                               start_new_session=True))
+        self._init_probe(domain_id)
+
+    def _init_probe(self, domain_id: int) -> None:
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from rclpy.executors import SingleThreadedExecutor
+        from std_msgs.msg import String
+
+        from msg_adapters import topics as T
+
+        self.T, self.String = T, String
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx, domain_id=domain_id)
+        self.node = rclpy.create_node("deploy_ops_bench", context=self.ctx)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.node)
+        self.status = []  # (wall-clock receive time, status doc)
+        self.diag = {}
+        self.node.create_subscription(String, T.STATUS.name,
+                                      lambda m: self.status.append((time.time(), json.loads(m.data))),
+                                      T.to_rclpy(dict(T.STATUS.qos, depth=1000)))
+        self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 50)
+        self.pubs = {t.name: self.node.create_publisher(String, t.name, T.to_rclpy(t.qos))
+                     for t in (T.MANIFEST, T.CONSTRAINTS)}
+
+    def _on_diag(self, arr) -> None:
+        stamp = arr.header.stamp.sec + 1e-9 * arr.header.stamp.nanosec  # the publisher's clock
+        for st in arr.status:
+            self.diag[st.name.rsplit("/", 1)[-1]] = (stamp, st.message,
+                                                     {kv.key: kv.value for kv in st.values})
+
+    def spin_until(self, done, timeout_s: float, what: str) -> None:
+        deadline = time.monotonic() + timeout_s
+        while not done():
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"timed out after {timeout_s} s waiting for {what}")
+            self.ex.spin_once(timeout_sec=0.05)
+
+    def wait_ready(self, timeout_s: float = 120.0) -> None:
+        T = self.T
+        readers = {"planner", *self.names}
+        self.spin_until(lambda: readers <= {i.node_name for i in
+                                            self.node.get_subscriptions_info_by_topic(T.MANIFEST.name)},
+                        timeout_s, "the node set")
+        self.spin_until(lambda: all(self.diag.get(n, (0, ""))[1] == "ready" for n in self.names),
+                        timeout_s, "warm evaluators")
+
+    def _publish(self, topic, text) -> None:
+        from rclpy.duration import Duration
+
+        msg = self.String()
+        msg.data = text
+        pub = self.pubs[topic.name]
+        pub.publish(msg)
+        pub.wait_for_all_acked(Duration(seconds=10.0))
+
+    def _snapshot(self, after: float) -> dict:
+        names = ["planner", *self.names]
+        self.spin_until(lambda: all(self.diag.get(n, (0,))[0] > after for n in names), 10.0, "diagnostics")
+        return {n: self.diag[n][2] for n in names}
+
+    def plan(self, manifest, constraints) -> dict:
+        import msg_adapters
+
+        T = self.T
+        n_c = len(self.status)
+        self._publish(T.CONSTRAINTS, msg_adapters.encode(constraints))
+        # new constraints re-plan the previous manifest (docs/operations.md): let that run end
+        # first, so that it is neither timed nor counted
+        t_c = time.monotonic()
+
+        def replan_done():
+            seen = {}
+            for _, d in self.status[n_c:]:
+                seen[d["run_id"]] = d["state"]
+            if any(v == "running" for v in seen.values()):
+                return False
+            return bool(seen) or time.monotonic() - t_c > 1.0
+        self.spin_until(replan_done, 600, "the re-plan of the previous manifest")
+        before = self._snapshot(time.time())
+        n0 = len(self.status)
+        self._publish(T.MANIFEST, msg_adapters.encode(manifest))
+
+        def mine():
+            return [(t, d) for t, d in self.status[n0:] if d["run_id"].startswith(manifest.id + ".")]
+        self.spin_until(lambda: any(d["state"] in ("finished", "aborted") for _, d in mine()), 600, "the run")
+        got = mine()
+        end = [t for t, d in got if d["state"] in ("finished", "aborted")][0]
+        if got[-1][1]["state"] != "finished":
+            raise RuntimeError(f"run {manifest.id} aborted")
+        wall = end - got[0][0]
+        after = self._snapshot(end)
+        p0, p1 = before["planner"], after["planner"]
+        batches = int(p1["batches"]) - int(p0["batches"])
+        rtt = float(p1["round_trip_s"]) - float(p0["round_trip_s"])
+        busy = [float(after[n]["busy_s"]) - float(before[n]["busy_s"]) for n in self.names]
+        local_rows = int(p1["local_rows"]) - int(p0["local_rows"])
+        return {"wall": wall, "batches": batches, "rtt_ms": 1e3 * rtt / max(1, batches),
+                "busy_ms": [1e3 * b / max(1, batches) for b in busy], "local_rows": local_rows}
+
+    def close(self) -> None:
+        try:
+            self.ex.shutdown(timeout_sec=1.0)
+            self.node.destroy_node()
+        finally:
+            import rclpy
+            rclpy.try_shutdown(context=self.ctx)
+        for p in self.procs:
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGINT)
+        for p in self.procs:
+            try:
+                p.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait(timeout=5)
+
+
+def remote(n_evaluators: int, evaluator_workers: int, workers, domain_id: int, logdir: str) -> dict:
+    """{fidelity: [run dicts]} on one fresh node set."""
+    ns = NodeSet(n_evaluators, evaluator_workers, domain_id, logdir)
+    out = {}
+    try:
+        ns.wait_ready()
+        for fid in FIDELITIES:
+            out[fid] = [ns.plan(*_inputs(fid, workers, f"{fid}_{n_evaluators}e{evaluator_workers}w_{k}"))
+                        for k in range(REPEATS)]
+    finally:
+        ns.close()
+    return out
+
+
+def run(domain_id=None) -> dict:
+    import tempfile
+
+    cores = os.cpu_count() or 1
+    if domain_id is None:
+        domain_id = int(os.environ.get("ROS_DOMAIN_ID") or 1 + os.getpid() % 100)
+    print(f"bench_nodes: {os.path.basename(SCENARIO)}, MOPSO 20 x 30, seed 0; {cores} cores, "
+          f"ROS_DOMAIN_ID={domain_id} (loopback), best of {REPEATS}; load average "
+          f"{os.getloadavg()[0]:.2f} at start", flush=True)
+    local = {(fid, w): in_process(fid, w) for fid in FIDELITIES for w in (None, 1)}
+    logdir = tempfile.mkdtemp(prefix="bench_nodes_")
+    nodes = {
+        ("1e", "cores"): remote(1, cores, None, domain_id, logdir),
+        ("1e", "1"): remote(1, 1, 1, domain_id, logdir),
+        ("2e", "1"): remote(2, 1, 1, domain_id, logdir),
+    }
+    results = {"local": local, "nodes": nodes}
+    for fid in FIDELITIES:
+        print(f"\n[{fid}]{'  (evaluation dominates)' if fid == 'shape_based' else '  (plumbing dominates)'}")
+        rows = [("in-process, threads=cores", min(local[(fid, None)]), None),
+                ("in-process, threads=1", min(local[(fid, 1)]), None)]
+        for key, label in ((("1e", "cores"), f"1 evaluator, threads={cores}"),
+                           (("1e", "1"), "1 evaluator, threads=1"),
+                           (("2e", "1"), "2 evaluators, threads=1 each")):
+            runs = nodes[key][fid]
+            rows.append((label, min(r["wall"] for r in runs), runs))
+        for label, wall, runs in rows:
+            extra = ""
+            if runs:
+                best = min(runs, key=lambda r: r["wall"])
+                extra = (f"  (first run {runs[0]['wall']:.3f} s; {best['batches']} batches, round trip "
+                         f"{best['rtt_ms']:.2f} ms/batch, evaluator busy "
+                         f"{'/'.join(f'{b:.2f}' for b in best['busy_ms'])} ms/batch"
+                         f"{', local rows ' + str(best['local_rows']) if best['local_rows'] else ''})")
+            print(f"  {label:<30} {wall:8.3f} s{extra}")
+        t = {label: wall for label, wall, _ in rows}
+        one_c = t[f"1 evaluator, threads={cores}"] / t["in-process, threads=cores"]
+        one_1 = t["1 evaluator, threads=1"] / t["in-process, threads=1"]
+        two = t["1 evaluator, threads=1"] / t["2 evaluators, threads=1 each"]
+        print(f"  1 evaluator / in-process: {one_c:.3f} (threads=cores), {one_1:.3f} (threads=1); "
+              f"goal <= {GOAL_ONE:.2f}: {'met' if max(one_c, one_1) <= GOAL_ONE else 'NOT met'}")
+        print(f"  1 evaluator / 2 evaluators (threads=1): {two:.2f}x; goal >= {GOAL_TWO:.1f}x on two "
+              f"cores: {'met' if two >= GOAL_TWO else 'NOT met'}"
+              f"{'' if cores >= 2 else ' (this machine has fewer than 2 cores)'}")
+        results[fid] = {"one_over_local_cores": one_c, "one_over_local_1": one_1, "two_speedup": two}
+    print(f"\nload average {os.getloadavg()[0]:.2f} at the end (other processes share these cores)")
+    return results
+
+
+if __name__ == "__main__":
+    run()
