@@ -22,6 +22,11 @@ setup(
     entry_points={
         "console_scripts": [
             "deploy-ops = deploy_planner.cli:main",
+            "deploy-planner = deploy_planner.nodes.planner:main",
+            "deploy-evaluator = deploy_planner.nodes.evaluator:main",
+            "deploy-scheduler = deploy_planner.nodes.scheduler:main",
+            "deploy-recorder = deploy_planner.nodes.recorder:main",
+            "deploy-node-set = deploy_planner.nodes.launch:main",
         ],
     },
 )
