@@ -1,10 +1,11 @@
-"""Call-free atan, sin and cos for small arguments (|x| <= SMALL_ANGLE), for the node loop.
+"""Call-free atan, sin, cos and exp for small arguments, for the node loop (docs/shape_based.md D18).
 
-Truncated Taylor series evaluated by Horner's rule in x^2. At |x| = SMALL_ANGLE
-the first omitted term is below 2e-20 relative (atan: x^22 / 23, sin: x^12 / 13!,
-cos: x^12 / 12!); smaller bounds (tiers) use fewer terms with the same margin. So the results are libm's to within round-off (tested: at most
-2 ulp, `test_series.py`). Without a libm call in it, the node loop keeps its
-values in registers (every xmm register is caller-saved in the x86-64 ABI).
+Truncated Taylor series evaluated by Horner's rule. At |x| = SMALL_ANGLE the
+first omitted term is below 2e-20 relative (atan: x^22 / 23, sin: x^12 / 13!,
+cos: x^12 / 12!); the smaller bounds of the tiers use fewer terms with the same
+margin, and exp_small stops at x^9 for |x| <= SMALL_EXP. The results are libm's
+to within 1 ulp (`test_series.py`). With no libm call in it, the node loop has
+no call at all, and LLVM vectorises it.
 """
 from numba import njit
 
