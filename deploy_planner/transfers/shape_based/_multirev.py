@@ -22,9 +22,9 @@ import math
 import numpy as np
 from numba import njit
 
-from ...astro.constants import DAY
+from ...astro.constants import DAY, G0_KM
 from ...astro.eclipse import eclipse_entry_exit_mee
-from ...astro.elements import mean_motion, mee_to_cart, true_to_mean, wrap_2pi
+from ...astro.elements import mean_motion, mee_to_cart, mee_to_kep, true_to_mean, wrap_2pi
 from ...astro.sun import sun_direction
 from ..leg import NOT_CONVERGED, OK, PROPELLANT_EXHAUSTED, THRUST_LIMIT
 from ._arc import arc_integrate, arc_setup
@@ -312,3 +312,84 @@ def multi_rev_kernel(mu, mee_start, mee_far, end_l, isp, mass, thrust, jd0, n_no
         if not backward and m <= 0.0:
             return PROPELLANT_EXHAUSTED, k + 1, m, t, t_thrust, fallbacks, n_eval
     return NOT_CONVERGED, max_arcs, m, t, t_thrust, fallbacks, n_eval
+
+
+# multi_rev_leg_kernel outputs: float row (1, N_LEG_F) and int row (1, N_LEG_I), laid out so
+# that each LegBatch field of multi_rev is a view of one slice (no per-field allocation)
+LEG_F = {"propellant": 0, "dv": 1, "durations": 2, "arrival_kep": 4, "arrival_jd": 10, "mass_after": 11,
+         "mass_before": 12, "peak_thrust": 13, "departure_jd": 14, "raan_drift": 15,
+         "target_raan_drift": 16, "raan_gap": 17, "departure_mee": 18}
+N_LEG_F = 24
+LEG_I = {"status": 0, "n_rev": 1, "eta_fallbacks": 2, "arc_evaluations": 3, "raan_corrections": 4}
+N_LEG_I = 5
+
+
+@njit(cache=True, nogil=True)
+def multi_rev_leg_kernel(mu, mee_dep, mee_arr, free_end, isp, mass, thrust, jd0, n_nodes, use_eclipse,
+                         radius, backward, max_arcs, eta_rtol, use_j2, j2, j2_radius, raan_tol, free_raan,
+                         fo, io):
+    """multi_rev_kernel with the LegBatch post-processing of multi_rev (same arithmetic).
+
+    Arguments as multi_rev (mee_dep, mee_arr (6,) contiguous, not modified). Fills
+    fo (1, N_LEG_F) and io (1, N_LEG_I) at the offsets of LEG_F, LEG_I; returns the
+    arc records (n_arcs, N_REC) (a fresh array).
+    """
+    if backward:
+        start = mee_arr
+        far = mee_dep
+    else:
+        start = mee_dep
+        far = mee_arr
+    end_l = math.nan if free_end else far[5]
+    arcs = np.empty((max_arcs, N_REC))  # the kernel fills every field of the rows it returns
+    j2_out = np.zeros(N_J2_OUT)
+    mee_end = np.full(6, np.nan)
+    st, n, m_far, dur, t_thr, fb, n_eval = multi_rev_kernel(
+        mu, start.copy(), far.copy(), end_l, isp, mass, thrust, jd0, n_nodes, use_eclipse, radius, backward,
+        max_arcs, eta_rtol, arcs, use_j2, j2, j2_radius, raan_tol, free_raan, j2_out, mee_end)
+    if backward:
+        m_dep = m_far
+        m_arr = mass
+    else:
+        m_dep = mass
+        m_arr = m_far
+    duration = abs(dur)
+    if backward:
+        arrival_mee = mee_arr
+        dep_jd = jd0 - duration / DAY
+        arr_jd = jd0
+    else:
+        if use_j2:
+            arrival_mee = mee_end if st == OK else mee_dep
+        else:
+            arrival_mee = arcs[n - 1, 6:12] if n else mee_dep
+        dep_jd = jd0
+        arr_jd = jd0 + duration / DAY
+    f = fo[0]
+    f[0] = m_dep - m_arr
+    f[1] = isp * G0_KM * math.log(m_dep / m_arr) if m_arr > 0 else math.nan
+    f[2] = t_thr
+    f[3] = duration - t_thr
+    f[4:10] = mee_to_kep(arrival_mee)
+    f[10] = arr_jd
+    f[11] = m_arr
+    f[12] = m_dep
+    peak = 0.0
+    if n:
+        peak = arcs[0, 17]
+        for j in range(1, n):
+            if arcs[j, 17] > peak:
+                peak = arcs[j, 17]
+    f[13] = peak
+    f[14] = dep_jd
+    f[15] = j2_out[0]
+    f[16] = j2_out[1]
+    f[17] = j2_out[2]
+    f[18:24] = mee_end if backward else mee_dep
+    i = io[0]
+    i[0] = st
+    i[1] = n
+    i[2] = fb
+    i[3] = n_eval
+    i[4] = int(j2_out[3])
+    return arcs[:n].copy()

@@ -1,12 +1,11 @@
 """Multi-revolution shape-based transfer (seed 002 section 4.1.1), LegBatch interface."""
-import math
 
 import numpy as np
 
-from ...astro.constants import DAY, G0_KM, J2_EARTH, R_EARTH
-from ...astro.elements import mee_to_cart, mee_to_kep
-from ..leg import OK, LegBatch
-from ._multirev import ETA_RTOL, N_J2_OUT, N_REC, RAAN_TOL, multi_rev_kernel
+from ...astro.constants import J2_EARTH, R_EARTH
+from ...astro.elements import mee_to_cart
+from ..leg import LegBatch
+from ._multirev import ETA_RTOL, N_LEG_F, N_LEG_I, RAAN_TOL, multi_rev_leg_kernel
 from .single_arc import arc_profile
 
 PART_NAMES = ("thrust_arcs", "eclipse_coasts")
@@ -42,48 +41,30 @@ def multi_rev(mu, mee_dep, mee_arr, isp, mass, thrust, jd0, backward=False, ecli
     end, rad), raan_corrections (extra eta = 1 arcs). profile=True adds the concatenated
     arc profiles (keys of arc_profile plus "arc", t from the leg start).
     """
-    mee_dep = np.asarray(mee_dep, dtype=float)
-    mee_arr = np.asarray(mee_arr, dtype=float)
-    start, far = (mee_arr, mee_dep) if backward else (mee_dep, mee_arr)
-    end_l = math.nan if free_end else float(far[5])
-    arcs = np.empty((max_arcs, N_REC))  # the kernel fills every field of the rows it returns
-    j2_out = np.zeros(N_J2_OUT)
-    mee_end = np.full(6, np.nan)
-    st, n, m_far, dur, t_thr, fb, n_eval = multi_rev_kernel(
-        mu, start.copy(), far.copy(), end_l, float(isp), float(mass), float(thrust), float(jd0),
-        int(n_nodes), bool(eclipse), float(radius), bool(backward), int(max_arcs), float(eta_rtol), arcs,
-        bool(j2_secular), float(j2), float(radius if j2_radius is None else j2_radius), float(raan_tol),
-        bool(free_raan), j2_out, mee_end)
-    arcs = arcs[:n].copy()
-    m_dep, m_arr = (m_far, mass) if backward else (mass, m_far)
-    duration = abs(dur)
-    if backward:
-        arrival_mee = mee_arr.copy()
-        dep_jd = jd0 - duration / DAY
-        arr_jd = jd0
-    else:
-        if j2_secular:
-            arrival_mee = mee_end.copy() if st == OK else mee_dep.copy()
-        else:
-            arrival_mee = arcs[-1, 6:12].copy() if n else mee_dep.copy()
-        dep_jd = jd0
-        arr_jd = jd0 + duration / DAY
-    dv = isp * G0_KM * math.log(m_dep / m_arr) if m_arr > 0 else math.nan
+    mee_dep = np.ascontiguousarray(mee_dep, dtype=float)
+    mee_arr = np.ascontiguousarray(mee_arr, dtype=float)
+    # the kernel does the post-processing too; every field below is a view of one
+    # slice of fo or io (fewer small allocations: the wrapper cost ~50 us a call)
+    fo = np.empty((1, N_LEG_F))
+    io = np.empty((1, N_LEG_I), dtype=np.int64)
+    arcs = multi_rev_leg_kernel(
+        mu, mee_dep, mee_arr, bool(free_end), float(isp), float(mass), float(thrust), float(jd0), int(n_nodes),
+        bool(eclipse), float(radius), bool(backward), int(max_arcs), float(eta_rtol), bool(j2_secular), float(j2),
+        float(radius if j2_radius is None else j2_radius), float(raan_tol), bool(free_raan), fo, io)
+    n = arcs.shape[0]
     leg = LegBatch(
-        propellant=np.array([m_dep - m_arr]),
-        dv=np.array([[dv]]),
-        durations=np.array([[t_thr, duration - t_thr]]),
+        propellant=fo[:, 0],
+        dv=fo[:, 1:2],
+        durations=fo[:, 2:4],
         part_names=PART_NAMES,
-        arrival_kep=mee_to_kep(arrival_mee)[None, :],
-        arrival_jd=np.array([arr_jd]),
-        mass_after=np.array([m_arr]),
-        status=np.array([st], dtype=np.int64),
-        extras={"n_rev": np.array([n]), "mass_before": np.array([m_dep]),
-                "peak_thrust": np.array([arcs[:, 17].max() if n else 0.0]),
-                "eta_fallbacks": np.array([fb]), "arc_evaluations": np.array([n_eval]), "arcs": arcs, "departure_jd": np.array([dep_jd]),
-                "raan_drift": j2_out[0:1].copy(), "target_raan_drift": j2_out[1:2].copy(),
-                "raan_gap": j2_out[2:3].copy(), "raan_corrections": j2_out[3:4].astype(np.int64),
-                "departure_mee": (mee_end if backward else mee_dep).copy()[None, :]},
+        arrival_kep=fo[:, 4:10],
+        arrival_jd=fo[:, 10],
+        mass_after=fo[:, 11],
+        status=io[:, 0],
+        extras={"n_rev": io[:, 1], "mass_before": fo[:, 12], "peak_thrust": fo[:, 13],
+                "eta_fallbacks": io[:, 2], "arc_evaluations": io[:, 3], "arcs": arcs, "departure_jd": fo[:, 14],
+                "raan_drift": fo[:, 15], "target_raan_drift": fo[:, 16], "raan_gap": fo[:, 17],
+                "raan_corrections": io[:, 4], "departure_mee": fo[:, 18:24]},
     )
     if profile and n:
         leg.profile = transfer_profile(mu, arcs, isp, backward, profile_nodes)
