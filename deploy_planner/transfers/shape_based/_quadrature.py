@@ -87,9 +87,10 @@ def _sub_quadrature(h, k, a_in, a_out, inv_xd):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _sub_quadrature_buf(h, k, a_in, a_out, inv_xd, buf):
-    """_sub_quadrature (the same arithmetic, bit-identical) with the samples first
-    stored in buf (>= KINK_SAMPLES,) by a loop without a reduction (vectorised), then
-    summed in order."""
+    """_sub_quadrature with the samples first stored in buf (>= KINK_SAMPLES,) by a
+    loop without a reduction (vectorised), then summed in four interleaved partial
+    sums (not in order: the result differs from _sub_quadrature by round-off, a few
+    ulp of the interval's increment; docs/shape_based.md, "Speed")."""
     n = a_in.shape[0]
     j0 = min(max(k - 1, 0), n - 4)
     wk = _W4T[k - j0]
@@ -98,23 +99,29 @@ def _sub_quadrature_buf(h, k, a_in, a_out, inv_xd, buf):
     r0, r1, r2, r3 = inv_xd[j0], inv_xd[j0 + 1], inv_xd[j0 + 2], inv_xd[j0 + 3]
     for m in range(KINK_SAMPLES):
         w0, w1, w2, w3 = wk[0, m], wk[1, m], wk[2, m], wk[3, m]
-        ai = 0.0 + w0 * p0
+        ai = w0 * p0
         ai += w1 * p1
         ai += w2 * p2
         ai += w3 * p3
-        ao = 0.0 + w0 * q0
+        ao = w0 * q0
         ao += w1 * q1
         ao += w2 * q2
         ao += w3 * q3
-        ix = 0.0 + w0 * r0
+        ix = w0 * r0
         ix += w1 * r1
         ix += w2 * r2
         ix += w3 * r3
         buf[m] = math.sqrt(ai * ai + ao * ao) * ix
-    acc = 0.0
-    for m in range(KINK_SAMPLES):
-        acc += buf[m]
-    return acc * h / KINK_SAMPLES
+    s0 = buf[0]
+    s1 = buf[1]
+    s2 = buf[2]
+    s3 = buf[3]
+    for m in range(4, KINK_SAMPLES, 4):
+        s0 += buf[m]
+        s1 += buf[m + 1]
+        s2 += buf[m + 2]
+        s3 += buf[m + 3]
+    return ((s0 + s1) + (s2 + s3)) * h / KINK_SAMPLES
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

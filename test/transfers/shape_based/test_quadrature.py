@@ -51,3 +51,22 @@ def test_time_quadrature_beats_adams_moulton_on_the_grid():
     e_am = abs(errs["am4"] / ref - 1)
     e_h = abs(errs["hermite"] / ref - 1)
     assert e_h < e_am, (e_h, e_am)
+
+
+def test_kink_sub_quadrature_buffered_matches_the_plain_sum():
+    """_sub_quadrature_buf (vectorised samples, four partial sums) is the same
+    32-point rule as _sub_quadrature, to round-off."""
+    from deploy_planner.transfers.shape_based._quadrature import _sub_quadrature, _sub_quadrature_buf
+
+    rng = np.random.default_rng(7)
+    n = 50
+    h = 1.0 / (n - 1)
+    buf = np.empty(n)
+    for _ in range(20):
+        a_in = rng.normal(size=n)
+        a_out = rng.normal(size=n)
+        inv_xd = 1.0 + rng.random(n)
+        for k in range(n - 1):
+            ref = _sub_quadrature(h, k, a_in, a_out, inv_xd)
+            got = _sub_quadrature_buf(h, k, a_in, a_out, inv_xd, buf)
+            assert abs(got - ref) <= 1e-14 * abs(ref)
