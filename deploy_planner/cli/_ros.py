@@ -45,23 +45,50 @@ class Session:
             self.executor.spin_once(timeout_sec=min(0.05, left))
         return True
 
-    def wait_for_readers(self, topic: T.Topic, timeout_s: float, count: int = 1) -> bool:
-        pub = self.publisher(topic)
-        return self.spin_until(lambda: pub.get_subscription_count() >= count, timeout_s)
+    def matched_all(self, topic: T.Topic) -> bool:
+        """Every reader of ``topic`` in the graph is matched with this session's publisher.
 
-    def wait_for_node_set(self, topic: T.Topic, timeout_s: float, min_readers: int = 1) -> bool:
-        """Wait until ``topic`` has ``min_readers`` readers and every node of the graph that
-        subscribes to /deploy/* topics at all also reads ``topic`` (its subscriptions are up)."""
+        Graph information (node names, endpoint lists) arrives before the DDS endpoints
+        match; a latched document published in between never reaches the unmatched readers
+        once the console exits."""
         pub = self.publisher(topic)
+        return pub.get_subscription_count() >= len(self.node.get_subscriptions_info_by_topic(topic.name))
+
+    def wait_for_readers(self, topic: T.Topic, timeout_s: float, count: int = 1) -> bool:
+        """Wait until ``count`` readers are matched, and every reader the graph shows (the
+        latter only while the timeout lasts: returns True once ``count`` are matched)."""
+        pub = self.publisher(topic)
+        self.spin_until(lambda: pub.get_subscription_count() >= count and self.matched_all(topic), timeout_s)
+        return pub.get_subscription_count() >= count
+
+    def wait_for_node_set(self, topic: T.Topic, timeout_s: float, min_readers: int = 1,
+                          settle_s: float = 0.5) -> bool:
+        """Wait until ``topic`` has ``min_readers`` readers besides console nodes (``deploy_ops*``)
+        and every node of the graph that is not a console node reads ``topic``, continuously for
+        ``settle_s`` (participants are discovered one by one: a graph that looks complete
+        at first sight may still be missing nodes, which would never see a latched document
+        published by a console that exits right after)."""
+        self.publisher(topic)
         me = self.node.get_name()
 
-        def ready():
-            if pub.get_subscription_count() < min_readers:
-                return False
+        def console(name: str) -> bool:
+            return name == me or name.startswith("deploy_ops") or name.startswith("_")
+
+        def complete():
             readers = {i.node_name for i in self.node.get_subscriptions_info_by_topic(topic.name)}
-            others = {n for n, _ in self.node.get_node_names_and_namespaces()} - {me}
-            return all(n in readers for n in others if not n.startswith("deploy_ops")
-                       and not n.startswith("_"))
+            if len({n for n in readers if not console(n)}) < min_readers or not self.matched_all(topic):
+                return False
+            others = {n for n, _ in self.node.get_node_names_and_namespaces()}
+            return all(n in readers for n in others if not console(n))
+        since = {"t": None}
+
+        def ready():
+            if not complete():
+                since["t"] = None
+                return False
+            if since["t"] is None:
+                since["t"] = time.monotonic()
+            return time.monotonic() - since["t"] >= settle_s
         return self.spin_until(ready, timeout_s)
 
     def publish(self, topic: T.Topic, text: str, ack_timeout_s: float = 5.0) -> bool:
@@ -97,3 +124,21 @@ def collect(sess: Session, topics: List[T.Topic]) -> Dict[str, List[str]]:
 
 def wait_hint(ok: bool, what: str) -> Optional[str]:
     return None if ok else f"warning: {what}"
+
+
+def wait_for_evaluators(sess: Session, names: List[str], timeout_s: float) -> bool:
+    """Wait until each named evaluator reports ``ready`` on /diagnostics (its kernels are
+    loaded: deploy_planner.nodes.evaluator)."""
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    ready = set()
+
+    def on_diag(arr):
+        for st in arr.status:
+            if st.message == "ready":
+                ready.add(st.name.rsplit("/", 1)[-1])
+    sub = sess.node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 50)
+    try:
+        return sess.spin_until(lambda: set(names) <= ready, timeout_s)
+    finally:
+        sess.node.destroy_subscription(sub)
