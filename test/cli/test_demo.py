@@ -5,6 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from deploy_planner.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -21,6 +23,7 @@ def test_transfer_example_prints_the_front_and_writes_the_plot(tmp_path, capsys)
         assert fh.read(8) == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.usefixtures("compiled_node_kernels")
 def test_node_set_demo_plans_records_and_stops(tmp_path):
     """A small budget through the real node set: timeline printed, plots, bag, clean stop."""
     env = dict(os.environ, ROS_DOMAIN_ID=str(1 + (os.getpid() * 7 + 61) % 100),

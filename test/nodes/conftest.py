@@ -22,6 +22,11 @@ _COUNTER = itertools.count()
 TEST_TIMEOUT_S = 90
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _kernels_compiled_before_any_node_starts(compiled_node_kernels):
+    """See test/conftest.py: node processes load kernels from the cache, never compile them."""
+
+
 @pytest.fixture(autouse=True)
 def hard_timeout(request):
     """SIGALRM raises in the test after its limit; faulthandler ends the run if that fails."""
