@@ -9,7 +9,7 @@ import os
 import sys
 
 from deploy_planner.cli.transfer import load_request, run_study
-from deploy_planner.cli.demo import SCENARIO
+from deploy_planner.cli.demo import SCENARIO_32 as SCENARIO
 from deploy_planner.plots import plot_strategy_fronts
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -46,7 +46,7 @@ def phasing_table_4_9():
 
 
 def j2_drift_example(samples):
-    from deploy_planner.cli.demo import SCENARIO
+    from deploy_planner.cli.demo import SCENARIO_32 as SCENARIO
     from deploy_planner.cli.transfer import load_request, run_study
     from deploy_planner.plots import plot_strategy_fronts
 
