@@ -45,7 +45,7 @@ def phasing_table_4_9():
     return "\n".join(rows)
 
 
-def j2_drift_example(samples):
+def j2_drift_example(samples, png_path):
     from deploy_planner.cli.demo import SCENARIO_32 as SCENARIO
     from deploy_planner.cli.transfer import load_request, run_study
     from deploy_planner.plots import plot_strategy_fronts
@@ -59,7 +59,7 @@ def j2_drift_example(samples):
     t0 = time.perf_counter()
     fronts = run_study(load_request(_A))
     dt = time.perf_counter() - t0
-    plot_strategy_fronts(fronts, os.path.join(ROOT, "docs", "seed000_3_2_front.png"),
+    plot_strategy_fronts(fronts, png_path,
                          title=f"Seed 000 §3.2: J2-exploiting impulsive transfer, {samples} samples "
                          "(M0 = 100 kg, Isp = 350 s)")
     rows = []
@@ -148,10 +148,12 @@ def seed003_chapter3():
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer samples (for a smoke run)")
+    ap.add_argument("--out", default=OUT, help="where to write (default docs/validation.md)")
     a = ap.parse_args(argv)
     samples = 40000 if a.quick else 400000
     phasing = phasing_table_4_9()
-    j2rows, fronts, j2_seconds = j2_drift_example(samples)
+    j2rows, fronts, j2_seconds = j2_drift_example(
+        samples, os.path.join(os.path.dirname(os.path.abspath(a.out)), "seed000_3_2_front.png"))
     j2 = {fr.strategy: fr for fr in fronts}["j2_drift"]
     t42, t52, t47 = low_thrust_tables()
     s003 = seed003_chapter3()
@@ -160,9 +162,9 @@ def main(argv=None):
                            phasing=phasing, j2rows=j2rows, samples=samples,
                            j2_front=j2.legs.n, j2_feasible=j2.feasible, j2_seconds=j2_seconds,
                            t42=t42, t52=t52, t47=t47, s003=s003)
-    with open(OUT, "w") as fh:
+    with open(a.out, "w") as fh:
         fh.write(text)
-    print(f"wrote {OUT}")
+    print(f"wrote {a.out}")
 
 
 TEMPLATE = """# Validation: the seeds' numbers beside this project's
