@@ -84,7 +84,7 @@ def _make_cases(seed=20240611):
     return groups
 
 
-@njit(cache=False)
+@njit(cache=True)
 def _min_tof_grid(lam, m):
     best = np.inf
     for k in range(20001):
