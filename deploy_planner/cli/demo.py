@@ -124,20 +124,6 @@ def start_node_set(out: Path, bag: Path, env: dict, log_dir: Path):
     return procs
 
 
-def stop_node_set(procs, grace_s: float = 15.0) -> None:
-    """SIGINT each process (by pid), SIGKILL those still running after ``grace_s``."""
-    for _, p in procs:
-        if p.poll() is None:
-            p.send_signal(signal.SIGINT)
-    deadline = time.monotonic() + grace_s
-    for _, p in procs:
-        try:
-            p.wait(timeout=max(0.1, deadline - time.monotonic()))
-        except subprocess.TimeoutExpired:
-            p.kill()
-            p.wait(timeout=5)
-
-
 def node_set_demo(args) -> int:
     import msg_adapters
     from msg_adapters import topics as T
@@ -237,7 +223,9 @@ def node_set_demo(args) -> int:
             s.spin_until(lambda: False, 0.5)  # the recorder takes the last messages
             rc = 0
     finally:
-        stop_node_set(procs)
+        from . import up
+
+        up.stop(procs, grace_s=15.0)
         codes = {label: p.returncode for label, p in procs}
         print("stopped the node set (" + ", ".join(f"{k} {v}" for k, v in codes.items()) + ")")
     if bag.exists():
