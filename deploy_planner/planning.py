@@ -26,7 +26,7 @@ from .model import Constraints, Manifest, ModelError, Plan
 from .optimise import (BranchAndBoundSettings, MopsoSettings, PacoSettings, Progress,
                        branch_and_bound, mopso, paco)
 from .optimise.encoding import BlockEncoding
-from .routing.problem import DeploymentProblem, build_plans
+from .routing.problem import DeploymentProblem, build_plans_and_states
 from .routing.route import RouteModel
 
 ALGORITHMS = ("mopso", "hybrid", "paco")
@@ -153,11 +153,10 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     wall = time.perf_counter() - t0
     counters = dict(model.counters)
     orders, legs = _unique_routes(model, orders, legs)
-    plans = build_plans(model, orders, legs) if len(orders) else []
+    plans, S = build_plans_and_states(model, orders, legs) if len(orders) else ([], None)
     idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
     plans = [plans[q] for q in idx]
-    S, _ = model.advance(model.initial_state(), np.asarray(orders, dtype=np.int64)[idx],
-                         np.asarray(legs, dtype=float)[idx]) if plans else (np.zeros((0, 4)), None)
+    S = S[idx] if plans else None
     info = RunInfo(algorithm=algo, seed=int(seed), n_evaluations=int(n_eval), wall_time_s=wall,
                    cancelled=bool(cancelled), history=list(history), leg_variables=list(model.free),
                    settings=dict(constraints.optimiser),

@@ -93,3 +93,33 @@ def test_lambert_calls_counted_per_leg():
     _, info = plan(man, cons, seed=0)
     assert info.counters["lambert"] == info.n_evaluations * 4 * 2
     assert info.counters["low_thrust_j2_drift"] == 0
+
+
+def test_total_dv_is_that_of_each_plan_route(monkeypatch):
+    """RunInfo.total_dv comes from the evaluation that built the plans; it must equal the
+    end-state delta-v of each plan's route evaluated on its own (one row per call)."""
+    import deploy_planner.planning as planning
+
+    seen = {}
+    build = planning.build_plans_and_states
+
+    def spy(model, orders, legs):  # reversed: plan() must reorder the states with the plans
+        seen["routes"] = (np.array(orders)[::-1], np.array(legs)[::-1])
+        return build(model, *seen["routes"])
+
+    monkeypatch.setattr(planning, "build_plans_and_states", spy)
+    man = leo_manifest(4)
+    legs = {"a_d": [1.1, 1.3], "i_d": [66.0, 66.0], "tof1": [0.45, 0.6], "tof2": [0.45, 0.6]}
+    cons = Constraints(optimiser={"algorithm": "mopso", "leg_variables": legs,
+                                  "mopso": {"n_particles": 8, "n_generations": 4}})
+    plans, info = plan(man, cons, seed=3)
+    assert len(plans) >= 2 and len(info.total_dv) == len(plans)
+    model = RouteModel(man, cons)
+    orders, leg_vars = seen["routes"]
+    each = []
+    for q in range(orders.shape[0]):
+        S, _ = model.advance(model.initial_state(), orders[q:q + 1], leg_vars[q:q + 1])
+        T = model.totals(S)[0]
+        each.append((float(T[0]), float(T[1]), float(S[0, model.layout.DV])))
+    each.sort(key=lambda e: (e[0], e[1]))
+    assert [(p.propellant, p.duration, dv) for p, dv in zip(plans, info.total_dv)] == each

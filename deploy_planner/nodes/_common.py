@@ -91,11 +91,17 @@ def warm_up() -> float:
     route of each leg family; a node calls this in its worker thread at start so that the
     first planning run does not (docs/operations.md, "Evaluation protocol"). Tiny plans:
     impulsive, low thrust with analytical and with shape-based legs, one thread each.
+    The wire schemas' validators are built too (~0.1 s: each schema is checked against
+    the JSON Schema meta-schema once, on its first document).
     """
+    from msg_adapters.schemas import SCHEMAS, validator
+
     from ..model import Constraints, Manifest, Orbit, Satellite, Vehicle
     from ..planning import plan
 
     t0 = time.perf_counter()
+    for name in SCHEMAS:
+        validator(name)
     sats = (Satellite("1", 5.0, Orbit(a=1.06, e=0.01, i=67.0, raan=10.0, argp=5.0)),
             Satellite("2", 5.0, Orbit(a=1.07, e=0.02, i=66.0, raan=8.0)))
     for propulsion, fidelity in (("impulsive", None), ("low_thrust", "analytical"),

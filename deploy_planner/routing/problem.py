@@ -102,10 +102,17 @@ def _leg_from_record(model: RouteModel, rec: np.ndarray) -> Leg:
 
 def build_plans(model: RouteModel, orders: np.ndarray, leg_vars: np.ndarray) -> List[Plan]:
     """Domain plans of complete routes (re-evaluated with per-leg records)."""
+    return build_plans_and_states(model, orders, leg_vars)[0]
+
+
+def build_plans_and_states(model: RouteModel, orders: np.ndarray, leg_vars: np.ndarray):
+    """(plans, end states (n, S)) of complete routes: build_plans and the states of the
+    same evaluation (the route model's state layout), so that callers need not evaluate
+    the routes again for them."""
     orders = np.atleast_2d(np.asarray(orders, dtype=np.int64))
     n = orders.shape[0]
     if n == 0:
-        return []
+        return [], np.zeros((0, model.layout.size))
     leg_vars = np.asarray(leg_vars, dtype=float).reshape(n, -1)
     S, recs = model.advance(model.initial_state(), orders, leg_vars, record=True)
     T = model.totals(S)
@@ -131,7 +138,7 @@ def build_plans(model: RouteModel, orders: np.ndarray, leg_vars: np.ndarray) -> 
         plans.append(Plan(order=[model.ids[int(x)] for x in orders[p, :model.n_release]], releases=releases,
                           propellant=float(T[p, 0]), duration=float(T[p, 1]),
                           feasible=not viol, violations=viol, disposal=disposal))
-    return plans
+    return plans, S
 
 
 def raw_records(model: RouteModel, orders, leg_vars):
@@ -140,4 +147,4 @@ def raw_records(model: RouteModel, orders, leg_vars):
                          record=True)
 
 
-__all__ = ["DeploymentProblem", "build_plans", "raw_records"]
+__all__ = ["DeploymentProblem", "build_plans", "build_plans_and_states", "raw_records"]
