@@ -1,5 +1,5 @@
 """Node set benchmark: the seed 000 §4.4.1 scenario planned in-process, through one
-evaluator process and through two (fresh node sets on a loopback DDS domain).
+evaluator process and through two (three node sets, each on its own loopback DDS domain).
 
 ``python bench/bench_nodes.py`` (or ``run()``) prints, per setting, the planning wall
 time of each configuration, the ratios and the goals:
@@ -21,8 +21,16 @@ two-evaluator goal is about). Remote wall time is measured at a probe node from 
 planner's first ``running`` status to its ``finished`` status; the per-batch round trip
 and the evaluators' busy time come from /diagnostics. Node processes are started with
 ``deploy-ops up``'s command lines, warm their kernels at start, and are stopped by pid.
-Each timed figure is the best of ``REPEATS`` runs (the first run of a node set is
-reported too).
+All node sets are started first; then ``REPEATS`` rounds each run every configuration
+once, so that a drift of the machine's speed (on a shared virtual machine, runs of one
+configuration minutes apart were seen to differ by 30 %) falls on all of them alike. Each
+timed figure is the best of its runs, with their median beside it (the first run of a
+node set is reported too).
+
+Before the node sets, the transport floor: the round trip of one batch's messages
+(a 20-candidate request, a 1 kB answer) between two rclpy processes with nothing
+encoded, decoded or evaluated (``bench/echo_node.py``). Times the number of batches,
+it bounds the one-evaluator ratio from below on this machine whatever the node code does.
 """
 from __future__ import annotations
 
@@ -30,6 +38,7 @@ import dataclasses
 import json
 import os
 import signal
+import statistics
 import subprocess
 import sys
 import time
@@ -43,7 +52,7 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.pop("ROS_STATIC_PEERS", None)
 
 SCENARIO = os.path.join(ROOT, "scenarios", "seed000_4_4_1_leo6.yaml")
-REPEATS = 2
+REPEATS = 5
 GOAL_ONE = 1.15   # one evaluator / in-process, at most
 GOAL_TWO = 1.7    # one evaluator / two evaluators, at least
 FIDELITIES = ("shape_based", "analytical")
@@ -59,18 +68,14 @@ def _inputs(fidelity: str, workers, tag: str):
     return dataclasses.replace(m, id=f"bench_{tag}"), dataclasses.replace(c, optimiser=opt)
 
 
-def in_process(fidelity: str, workers) -> list:
-    from deploy_planner.nodes._common import warm_up
+def in_process(fidelity: str, workers) -> float:
+    """Wall time [s] of one ``plan()`` call (kernels already loaded)."""
     from deploy_planner.planning import plan
 
-    warm_up()
     m, c = _inputs(fidelity, workers, "local")
-    times = []
-    for _ in range(REPEATS):  # the whole call, as the node set's status-to-status time
-        t0 = time.perf_counter()
-        plan(m, c, seed=0)
-        times.append(time.perf_counter() - t0)
-    return times
+    t0 = time.perf_counter()  # the whole call, as the node set's status-to-status time
+    plan(m, c, seed=0)
+    return time.perf_counter() - t0
 
 
 class NodeSet:
@@ -110,7 +115,7 @@ class NodeSet:
         use_dds_profile()
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx, domain_id=domain_id)
-        self.node = rclpy.create_node("deploy_ops_bench", context=self.ctx)
+        self.node = rclpy.create_node(f"deploy_ops_bench_{domain_id}", context=self.ctx)
         self.ex = SingleThreadedExecutor(context=self.ctx)
         self.ex.add_node(self.node)
         self.status = []  # (wall-clock receive time, status doc)
@@ -215,18 +220,96 @@ class NodeSet:
                 p.wait(timeout=5)
 
 
-def remote(n_evaluators: int, evaluator_workers: int, workers, domain_id: int, logdir: str) -> dict:
-    """{fidelity: [run dicts]} on one fresh node set."""
-    ns = NodeSet(n_evaluators, evaluator_workers, domain_id, logdir)
-    out = {}
+PING_SAMPLES = 200
+
+
+def _request_text(rows: int = 20) -> str:
+    """An eval_request@1 of ``rows`` candidates of the scenario (one generation's batch)."""
+    import numpy as np
+
+    import msg_adapters
+    from deploy_planner.nodes import remote
+    from deploy_planner.routing.problem import DeploymentProblem
+    from msg_adapters.messages import EvalRequest, ProblemRef
+
+    problem = DeploymentProblem.from_manifest(*_inputs("shape_based", 1, "floor"))
+    rng = np.random.default_rng(0)
+    n, k = problem.n_satellites, problem.model.k
+    lo, hi = np.tile(problem.leg_lower, n), np.tile(problem.leg_upper, n)
+    packed = remote.pack_rows(problem.initial_state(), np.array([rng.permutation(n) for _ in range(rows)]),
+                              lo + (hi - lo) * rng.random((rows, n * k)))
+    run_id = "bench_floor.0123456789abcdef.1-s0"
+    req = EvalRequest(request_id=f"{run_id}/0.0@evaluator_1", problem=ProblemRef(run_id, "bench_floor"),
+                      candidates=tuple(tuple(r) for r in packed.tolist()))
+    return msg_adapters.encode(req)
+
+
+def transport_floor(domain_id: int, logdir: str) -> dict:
+    """Round trip of one batch's messages through rclpy and Fast DDS alone: a request the size of
+    a 20-candidate eval_request@1 to an echo process (bench/echo_node.py) and a 1 kB answer,
+    published from a worker thread and awaited on an event set by the executor's callback, as the
+    planner does; nothing is encoded, decoded or evaluated. Returns median, p10, p90 [ms]."""
+    import threading
+
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from std_msgs.msg import String
+
+    from deploy_planner.nodes._common import qos
+    from deploy_planner.nodes.dds import use_dds_profile
+    from msg_adapters import topics as T
+
+    sys.path.insert(0, HERE)
+    import echo_node
+
+    text = _request_text()
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+               PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    log = open(os.path.join(logdir, "echo.log"), "wb")  # noqa: SIM115
+    proc = subprocess.Popen([sys.executable, os.path.join(HERE, "echo_node.py")], env=env, cwd=ROOT,
+                            stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    use_dds_profile()
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    node = rclpy.create_node("bench_ping", context=ctx)
+    ex = SingleThreadedExecutor(context=ctx)
     try:
-        ns.wait_ready()
-        for fid in FIDELITIES:
-            out[fid] = [ns.plan(*_inputs(fid, workers, f"{fid}_{n_evaluators}e{evaluator_workers}w_{k}"))
-                        for k in range(REPEATS)]
+        got = threading.Event()
+        pub = node.create_publisher(String, echo_node.PING, qos(T.EVAL_REQUEST))
+        node.create_subscription(String, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
+        ex.add_node(node)
+        spinner = threading.Thread(target=ex.spin, daemon=True)
+        spinner.start()
+        deadline = time.monotonic() + 60.0
+        while pub.get_subscription_count() < 1 or node.count_publishers(echo_node.PONG) < 1:
+            if time.monotonic() > deadline:
+                raise RuntimeError("the echo node did not appear within 60 s")
+            time.sleep(0.05)
+        time.sleep(1.0)
+        msg = String()
+        msg.data = text
+        times = []
+        for _ in range(PING_SAMPLES + 20):  # the first 20 are discarded (discovery settling)
+            got.clear()
+            t0 = time.perf_counter()
+            pub.publish(msg)
+            if not got.wait(5.0):
+                raise RuntimeError("no answer from the echo node within 5 s")
+            times.append(time.perf_counter() - t0)
+            time.sleep(0.01)  # the evaluator computes between batches
+        times = sorted(times[20:])
+        q = lambda f: 1e3 * times[int(f * (len(times) - 1))]  # noqa: E731
+        return {"median_ms": q(0.5), "p10_ms": q(0.1), "p90_ms": q(0.9), "request_chars": len(text)}
     finally:
-        ns.close()
-    return out
+        ex.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=5)
 
 
 def run(domain_id=None) -> dict:
@@ -236,26 +319,49 @@ def run(domain_id=None) -> dict:
     if domain_id is None:
         domain_id = int(os.environ.get("ROS_DOMAIN_ID") or 1 + os.getpid() % 100)
     print(f"bench_nodes: {os.path.basename(SCENARIO)}, MOPSO 20 x 30, seed 0; {cores} cores, "
-          f"ROS_DOMAIN_ID={domain_id} (loopback), best of {REPEATS}; load average "
+          f"ROS_DOMAIN_ID={domain_id}-{domain_id + 3} (loopback), best of {REPEATS} rounds; load average "
           f"{os.getloadavg()[0]:.2f} at start", flush=True)
-    local = {(fid, w): in_process(fid, w) for fid in FIDELITIES for w in (None, 1)}
+    from deploy_planner.nodes._common import warm_up
+
+    warm_up()
     logdir = tempfile.mkdtemp(prefix="bench_nodes_")
-    nodes = {
-        ("1e", "cores"): remote(1, cores, None, domain_id, logdir),
-        ("1e", "1"): remote(1, 1, 1, domain_id, logdir),
-        ("2e", "1"): remote(2, 1, 1, domain_id, logdir),
-    }
-    results = {"local": local, "nodes": nodes}
+    floor = transport_floor(domain_id, logdir)
+    print(f"transport floor (rclpy + Fast DDS, no planning code): {floor['request_chars']}-character "
+          f"request and 1 kB answer between two processes, round trip {floor['median_ms']:.2f} ms "
+          f"median (p10 {floor['p10_ms']:.2f}, p90 {floor['p90_ms']:.2f}) of {PING_SAMPLES}", flush=True)
+    # (evaluators, threads per evaluator, constraints' workers), one node set each, on its own domain
+    specs = {("1e", "cores"): (1, cores, None), ("1e", "1"): (1, 1, 1), ("2e", "1"): (2, 1, 1)}
+    local = {(fid, w): [] for fid in FIDELITIES for w in (None, 1)}
+    nodes = {key: {fid: [] for fid in FIDELITIES} for key in specs}
+    sets = {}
+    try:
+        for q, (key, (n_e, ev_workers, _)) in enumerate(specs.items()):
+            sets[key] = NodeSet(n_e, ev_workers, domain_id + 1 + q, logdir)
+        for ns in sets.values():
+            ns.wait_ready()
+        # rounds of every configuration once: the machine's speed drifts by tens of per cent
+        # over minutes, so configurations timed far apart would compare the drift
+        for k in range(REPEATS):
+            for fid in FIDELITIES:
+                for w in (None, 1):
+                    local[(fid, w)].append(in_process(fid, w))
+                for key, ns in sets.items():
+                    n_e, ev_workers, w = specs[key]
+                    nodes[key][fid].append(ns.plan(*_inputs(fid, w, f"{fid}_{n_e}e{ev_workers}w_{k}")))
+    finally:
+        for ns in sets.values():
+            ns.close()
+    results = {"local": local, "nodes": nodes, "floor": floor}
     for fid in FIDELITIES:
         print(f"\n[{fid}]{'  (evaluation dominates)' if fid == 'shape_based' else '  (plumbing dominates)'}")
-        rows = [("in-process, threads=cores", min(local[(fid, None)]), None),
-                ("in-process, threads=1", min(local[(fid, 1)]), None)]
+        rows = [("in-process, threads=cores", min(local[(fid, None)]), None, local[(fid, None)]),
+                ("in-process, threads=1", min(local[(fid, 1)]), None, local[(fid, 1)])]
         for key, label in ((("1e", "cores"), f"1 evaluator, threads={cores}"),
                            (("1e", "1"), "1 evaluator, threads=1"),
                            (("2e", "1"), "2 evaluators, threads=1 each")):
             runs = nodes[key][fid]
-            rows.append((label, min(r["wall"] for r in runs), runs))
-        for label, wall, runs in rows:
+            rows.append((label, min(r["wall"] for r in runs), runs, [r["wall"] for r in runs]))
+        for label, wall, runs, walls in rows:
             extra = ""
             if runs:
                 best = min(runs, key=lambda r: r["wall"])
@@ -263,8 +369,8 @@ def run(domain_id=None) -> dict:
                          f"{best['rtt_ms']:.2f} ms/batch, evaluator busy "
                          f"{'/'.join(f'{b:.2f}' for b in best['busy_ms'])} ms/batch"
                          f"{', local rows ' + str(best['local_rows']) if best['local_rows'] else ''})")
-            print(f"  {label:<30} {wall:8.3f} s{extra}")
-        t = {label: wall for label, wall, _ in rows}
+            print(f"  {label:<30} {wall:8.3f} s  median {statistics.median(walls):.3f} s{extra}")
+        t = {label: wall for label, wall, _, _ in rows}
         one_c = t[f"1 evaluator, threads={cores}"] / t["in-process, threads=cores"]
         one_1 = t["1 evaluator, threads=1"] / t["in-process, threads=1"]
         two = t["1 evaluator, threads=1"] / t["2 evaluators, threads=1 each"]
@@ -273,7 +379,15 @@ def run(domain_id=None) -> dict:
         print(f"  1 evaluator / 2 evaluators (threads=1): {two:.2f}x; goal >= {GOAL_TWO:.1f}x on two "
               f"cores: {'met' if two >= GOAL_TWO else 'NOT met'}"
               f"{'' if cores >= 2 else ' (this machine has fewer than 2 cores)'}")
-        results[fid] = {"one_over_local_cores": one_c, "one_over_local_1": one_1, "two_speedup": two}
+        # what the floor alone allows: each batch's round trip added to the in-process time
+        runs_1 = nodes[("1e", "1")][fid]
+        n_b = min(runs_1, key=lambda r: r["wall"])["batches"]
+        add = n_b * floor["median_ms"] / 1e3
+        print(f"  transport floor x {n_b} batches = {1e3 * add:.0f} ms: 1 evaluator / in-process could not "
+              f"beat {(t['in-process, threads=1'] + add) / t['in-process, threads=1']:.3f} (threads=1) "
+              f"even with free encoding, decoding and hand-offs")
+        results[fid] = {"one_over_local_cores": one_c, "one_over_local_1": one_1, "two_speedup": two,
+                        "floor_ms": floor["median_ms"]}
     print(f"\nload average {os.getloadavg()[0]:.2f} at the end (other processes share these cores)")
     return results
 
