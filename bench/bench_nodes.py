@@ -78,6 +78,55 @@ def in_process(fidelity: str, workers) -> float:
     return time.perf_counter() - t0
 
 
+def _start_child(argv, domain_id: int, log_path: str) -> subprocess.Popen:
+    """A child process on ``domain_id`` (loopback discovery, this checkout first on the path),
+    in its own session (stopped with its children by :func:`_stop_children`)."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+               PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""), PYTHONUNBUFFERED="1")
+    log = open(log_path, "wb")  # noqa: SIM115
+    return subprocess.Popen(argv, env=env, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+
+
+def _stop_children(procs) -> None:
+    """SIGINT every process group still running, SIGKILL those not gone after 15 s."""
+    for p in procs:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGINT)
+    for p in procs:
+        try:
+            p.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait(timeout=5)
+
+
+def _probe(domain_id: int, name: str):
+    """(context, node, executor) of a probe node on ``domain_id`` with the package's DDS profile."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from deploy_planner.nodes.dds import use_dds_profile
+
+    use_dds_profile()
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    node = rclpy.create_node(name, context=ctx)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    return ctx, node, ex
+
+
+def _close_probe(ctx, node, ex) -> None:
+    import rclpy
+
+    try:
+        ex.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)
+
+
 class NodeSet:
     """Planner + N evaluator processes (``deploy-ops up`` command lines), a probe node."""
 
@@ -87,8 +136,6 @@ class NodeSet:
         args = SimpleNamespace(evaluators=n_evaluators, bag_dir="", no_recorder=True, composed=False,
                                param=[], evaluator_workers=evaluator_workers)
         self.names = [f"evaluator_{k + 1}" for k in range(n_evaluators)]
-        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-                   PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""), PYTHONUNBUFFERED="1")
         self.procs = []
         for label, argv in up.commands(args):
             if label == "scheduler":
@@ -96,28 +143,17 @@ class NodeSet:
             if label == "planner":
                 argv = argv + (["-p"] if "--ros-args" in argv else ["--ros-args", "-p"]) + \
                     ["evaluator_wait_s:=10.0"]
-            log = open(os.path.join(logdir, f"{label}.log"), "wb")  # noqa: SIM115
-            self.procs.append(subprocess.Popen(argv, env=env, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT,
-                                               start_new_session=True))
+            self.procs.append(_start_child(argv, domain_id, os.path.join(logdir, f"{label}.log")))
         self._init_probe(domain_id)
 
     def _init_probe(self, domain_id: int) -> None:
-        import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
-        from rclpy.executors import SingleThreadedExecutor
         from std_msgs.msg import String
 
         from msg_adapters import topics as T
 
         self.T, self.String = T, String
-        from deploy_planner.nodes.dds import use_dds_profile
-
-        use_dds_profile()
-        self.ctx = rclpy.Context()
-        rclpy.init(context=self.ctx, domain_id=domain_id)
-        self.node = rclpy.create_node(f"deploy_ops_bench_{domain_id}", context=self.ctx)
-        self.ex = SingleThreadedExecutor(context=self.ctx)
-        self.ex.add_node(self.node)
+        self.ctx, self.node, self.ex = _probe(domain_id, f"deploy_ops_bench_{domain_id}")
         self.status = []  # (wall-clock receive time, status doc)
         self.diag = {}
         self.node.create_subscription(String, T.STATUS.name,
@@ -204,20 +240,9 @@ class NodeSet:
 
     def close(self) -> None:
         try:
-            self.ex.shutdown(timeout_sec=1.0)
-            self.node.destroy_node()
+            _close_probe(self.ctx, self.node, self.ex)
         finally:
-            import rclpy
-            rclpy.try_shutdown(context=self.ctx)
-        for p in self.procs:
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-        for p in self.procs:
-            try:
-                p.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
-                p.wait(timeout=5)
+            _stop_children(self.procs)
 
 
 PING_SAMPLES = 200
@@ -251,33 +276,22 @@ def transport_floor(domain_id: int, logdir: str) -> dict:
     planner does; nothing is encoded, decoded or evaluated. Returns median, p10, p90 [ms]."""
     import threading
 
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
     from std_msgs.msg import String
 
     from deploy_planner.nodes._common import qos
-    from deploy_planner.nodes.dds import use_dds_profile
     from msg_adapters import topics as T
 
     sys.path.insert(0, HERE)
     import echo_node
 
     text = _request_text()
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-               PYTHONPATH=ROOT + os.pathsep + os.environ.get("PYTHONPATH", ""))
-    log = open(os.path.join(logdir, "echo.log"), "wb")  # noqa: SIM115
-    proc = subprocess.Popen([sys.executable, os.path.join(HERE, "echo_node.py")], env=env, cwd=ROOT,
-                            stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    use_dds_profile()
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx, domain_id=domain_id)
-    node = rclpy.create_node("bench_ping", context=ctx)
-    ex = SingleThreadedExecutor(context=ctx)
+    proc = _start_child([sys.executable, os.path.join(HERE, "echo_node.py")], domain_id,
+                        os.path.join(logdir, "echo.log"))
+    ctx, node, ex = _probe(domain_id, "bench_ping")
     try:
         got = threading.Event()
         pub = node.create_publisher(String, echo_node.PING, qos(T.EVAL_REQUEST))
         node.create_subscription(String, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
-        ex.add_node(node)
         spinner = threading.Thread(target=ex.spin, daemon=True)
         spinner.start()
         deadline = time.monotonic() + 60.0
@@ -298,18 +312,16 @@ def transport_floor(domain_id: int, logdir: str) -> dict:
             times.append(time.perf_counter() - t0)
             time.sleep(0.01)  # the evaluator computes between batches
         times = sorted(times[20:])
-        q = lambda f: 1e3 * times[int(f * (len(times) - 1))]  # noqa: E731
-        return {"median_ms": q(0.5), "p10_ms": q(0.1), "p90_ms": q(0.9), "request_chars": len(text)}
+
+        def quantile_ms(f: float) -> float:
+            return 1e3 * times[int(f * (len(times) - 1))]
+        return {"median_ms": quantile_ms(0.5), "p10_ms": quantile_ms(0.1), "p90_ms": quantile_ms(0.9),
+                "request_chars": len(text)}
     finally:
-        ex.shutdown(timeout_sec=1.0)
-        node.destroy_node()
-        rclpy.try_shutdown(context=ctx)
-        os.killpg(proc.pid, signal.SIGINT)
         try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait(timeout=5)
+            _close_probe(ctx, node, ex)
+        finally:
+            _stop_children([proc])
 
 
 def run(domain_id=None) -> dict:
@@ -354,14 +366,14 @@ def run(domain_id=None) -> dict:
     results = {"local": local, "nodes": nodes, "floor": floor}
     for fid in FIDELITIES:
         print(f"\n[{fid}]{'  (evaluation dominates)' if fid == 'shape_based' else '  (plumbing dominates)'}")
-        rows = [("in-process, threads=cores", min(local[(fid, None)]), None, local[(fid, None)]),
-                ("in-process, threads=1", min(local[(fid, 1)]), None, local[(fid, 1)])]
+        rows = [("in-process, threads=cores", local[(fid, None)], None),
+                ("in-process, threads=1", local[(fid, 1)], None)]
         for key, label in ((("1e", "cores"), f"1 evaluator, threads={cores}"),
                            (("1e", "1"), "1 evaluator, threads=1"),
                            (("2e", "1"), "2 evaluators, threads=1 each")):
             runs = nodes[key][fid]
-            rows.append((label, min(r["wall"] for r in runs), runs, [r["wall"] for r in runs]))
-        for label, wall, runs, walls in rows:
+            rows.append((label, [r["wall"] for r in runs], runs))
+        for label, walls, runs in rows:
             extra = ""
             if runs:
                 best = min(runs, key=lambda r: r["wall"])
@@ -369,8 +381,8 @@ def run(domain_id=None) -> dict:
                          f"{best['rtt_ms']:.2f} ms/batch, evaluator busy "
                          f"{'/'.join(f'{b:.2f}' for b in best['busy_ms'])} ms/batch"
                          f"{', local rows ' + str(best['local_rows']) if best['local_rows'] else ''})")
-            print(f"  {label:<30} {wall:8.3f} s  median {statistics.median(walls):.3f} s{extra}")
-        t = {label: wall for label, wall, _, _ in rows}
+            print(f"  {label:<30} {min(walls):8.3f} s  median {statistics.median(walls):.3f} s{extra}")
+        t = {label: min(walls) for label, walls, _ in rows}
         one_c = t[f"1 evaluator, threads={cores}"] / t["in-process, threads=cores"]
         one_1 = t["1 evaluator, threads=1"] / t["in-process, threads=1"]
         two = t["1 evaluator, threads=1"] / t["2 evaluators, threads=1 each"]
