@@ -5,8 +5,12 @@ digest) and answers the eval_request@1 batches addressed to it (request id
 ``...@<its node name>`` or ``...@*``) with eval_result@1 costs, computed by
 :func:`deploy_planner.nodes.remote.evaluate_rows` (the kernels of offline
 planning). The problem of a request is found from its run id
-(``<manifest id>.<manifest digest><constraints digest>.<n>``). Work runs in a
-worker thread; several evaluators share a run (the planner splits each batch,
+(``<manifest id>.<manifest digest><constraints digest>.<n>``). A request whose
+run's problem is already built is answered in the subscription callback (no
+hand-off between threads on the round trip); one that must wait for its
+documents or for the problem to be built, and every request before the kernels
+are warm, goes to a worker thread, so the executor keeps taking the documents it
+waits for. Several evaluators share a run (the planner splits each batch,
 docs/operations.md). Give each instance a distinct node name
 (``--ros-args -r __node:=evaluator_2``).
 
@@ -70,6 +74,7 @@ class EvaluatorNode(Node):
         self.ready = threading.Event()
         self.counters = collections.Counter()
         self.busy_s = 0.0
+        self._busy_lock = threading.Lock()
         self.warm_up_s = 0.0
         self.create_timer(1.0, self._diagnostics)
         self._worker = threading.Thread(target=self._work, name="evaluator-worker", daemon=True)
@@ -93,10 +98,25 @@ class EvaluatorNode(Node):
     def _on_constraints(self, msg: String) -> None:
         self._store(self._constraints, msg.data)
 
-    def _problem(self, run_id: str) -> Optional[DeploymentProblem]:
+    @staticmethod
+    def _key(run_id: str):
         key = parse_run_id(run_id)
         if key is None:
             raise msg_adapters.DecodeError("$.problem.run_id", f"not a planner run id: {run_id!r}")
+        return key
+
+    def _built(self, run_id: str) -> Optional[DeploymentProblem]:
+        """The run's problem if it is built already (never waits)."""
+        key = self._key(run_id)
+        with self._docs:
+            problem = self._problems.get(key)
+            if problem is not None:
+                self._problems.move_to_end(key)
+            return problem
+
+    def _problem(self, run_id: str) -> Optional[DeploymentProblem]:
+        """The run's problem, built if need be; None if its documents do not arrive in time."""
+        key = self._key(run_id)
         deadline = time.monotonic() + self.wait_s
         with self._docs:
             while key[0] not in self._manifests or key[1] not in self._constraints:
@@ -138,7 +158,10 @@ class EvaluatorNode(Node):
         m = _REQUEST_ID.search(msg.data[:4096])
         if m is not None and remote.request_assignee(m.group(1)) not in ("*", self.get_name()):
             return  # addressed to another evaluator: cheap skip without decoding the batch
-        self._jobs.put(msg.data)
+        if self.ready.is_set():
+            self._handle(msg.data, wait=False)
+        else:
+            self._jobs.put(msg.data)
 
     def _prepare(self, key) -> None:
         """Build the problem of a (manifest, constraints) pair before its first request."""
@@ -158,27 +181,42 @@ class EvaluatorNode(Node):
         self.ready.set()
         self._diagnostics()
         while True:
-            text = self._jobs.get()
-            if text is None:
+            item = self._jobs.get()
+            if item is None:
                 return
-            if isinstance(text, tuple):
-                self._prepare(text[1])
-                continue
-            t0 = time.perf_counter()
-            try:
-                self._answer(text)
-            except msg_adapters.DecodeError as exc:
-                publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name, text)
-            except Exception as exc:  # noqa: BLE001 - one bad batch must not stop the node
-                self.get_logger().error(f"evaluation failed: {exc!r}")
-            finally:
+            if isinstance(item, tuple):
+                self._prepare(item[1])
+            else:
+                self._handle(item, wait=True)
+
+    def _handle(self, item, wait: bool) -> None:
+        """Serve one request (text, or decoded by the callback that handed it over), timed;
+        a bad request becomes one error@1, a failure a log line."""
+        t0 = time.perf_counter()
+        try:
+            self._serve(item, wait)
+        except msg_adapters.DecodeError as exc:
+            publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name,
+                          item if isinstance(item, str) else msg_adapters.encode(item))
+        except Exception as exc:  # noqa: BLE001 - one bad batch must not stop the node
+            self.get_logger().error(f"evaluation failed: {exc!r}")
+        finally:
+            with self._busy_lock:
                 self.busy_s += time.perf_counter() - t0
 
-    def _answer(self, text: str) -> None:
-        req = msg_adapters.decode_eval_request(text)
+    def _serve(self, item, wait: bool) -> None:
+        """Answer a request. Without ``wait`` (the executor's callback), a request whose
+        problem is not built yet is handed to the worker, which waits for its documents."""
+        req = item if isinstance(item, msg_adapters.EvalRequest) else msg_adapters.decode_eval_request(item)
         if remote.request_assignee(req.request_id) not in ("*", self.get_name()):
             return
-        problem = self._problem(req.problem.run_id)
+        if not wait:
+            problem = self._built(req.problem.run_id)
+            if problem is None:
+                self._jobs.put(req)
+                return
+        else:
+            problem = self._problem(req.problem.run_id)
         if problem is None:
             self.get_logger().warning(f"request {req.request_id}: {self._missing(req.problem.run_id)} "
                                       f"of run {req.problem.run_id} not received; not answered")
@@ -191,8 +229,9 @@ class EvaluatorNode(Node):
                                       costs=tuple(tuple(c) for c in remote.encode_costs(F)),
                                       evaluator=self.get_name())
         self.pub_result.publish(string(msg_adapters.encode(res)))
-        self.n_answered += 1
-        self.counters["rows"] += len(req.candidates)
+        with self._busy_lock:
+            self.n_answered += 1
+            self.counters["rows"] += len(req.candidates)
 
     def _diagnostics(self) -> None:
         ready = self.ready.is_set()

@@ -86,6 +86,9 @@ class PlannerNode(Node):
                                       "evaluate in-process (with a warning) when no evaluator answers")
         self.evaluator_wait_s = declare(self, "evaluator_wait_s", 0.0,
                                         "at a run's start, wait up to this long for an evaluator")
+        self.evaluator_refresh_s = declare(
+            self, "evaluator_refresh_s", 0.25, "reuse the graph's list of evaluator nodes for this long "
+            "between batches (a re-dispatch always asks the graph again)")
         self.min_chunk = declare(self, "min_chunk", 1, "fewest candidates per evaluator request")
         self.settle_s = declare(self, "settle_s", 0.2,
                                 "delay between a manifest and its run, for its constraints to arrive")
@@ -120,7 +123,7 @@ class PlannerNode(Node):
         self.dispatcher = remote.Dispatcher(
             self._send_request, self._evaluators, self._local_batch,
             timeout_s=self.eval_timeout_s, fallback=self.local_fallback, min_chunk=self.min_chunk,
-            warn=lambda text: self.get_logger().warning(text))
+            warn=lambda text: self.get_logger().warning(text), presence_ttl_s=self.evaluator_refresh_s)
         self._local_problem = None
         self._run_id = ""
         self.counters = collections.Counter()

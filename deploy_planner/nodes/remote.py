@@ -206,17 +206,21 @@ class Dispatcher:
     the dispatcher waits for evaluators.
 
     ``send(request_id, rows)`` publishes; ``evaluators()`` lists the evaluator
-    names present now (graph discovery); ``deliver(...)`` is called with every
-    result received (any thread).
+    names present now (graph discovery; its answer is reused for ``presence_ttl_s``
+    seconds between batches, a re-dispatch always asks again); ``deliver(...)`` is
+    called with every result received (any thread).
     """
 
     def __init__(self, send: Callable[[str, np.ndarray], None], evaluators: Callable[[], Sequence[str]],
                  local: Callable[[np.ndarray], np.ndarray], timeout_s: float = 5.0,
                  fallback: bool = True, min_chunk: int = 1,
-                 warn: Callable[[str], None] = log.warning, poll_s: float = 0.05):
+                 warn: Callable[[str], None] = log.warning, poll_s: float = 0.05,
+                 presence_ttl_s: float = 0.0):
         self.send, self.evaluators, self.local = send, evaluators, local
         self.timeout_s, self.fallback, self.min_chunk = float(timeout_s), bool(fallback), int(min_chunk)
         self.warn, self.poll_s = warn, float(poll_s)
+        self.presence_ttl_s = float(presence_ttl_s)
+        self._present = (float("-inf"), [])  # (monotonic time of the query, names)
         self._cv = threading.Condition()
         self._pending: Dict[str, _Chunk] = {}
         self._suspects: Dict[str, float] = {}
@@ -228,8 +232,17 @@ class Dispatcher:
                       "last_round_trip_ms": 0.0}
 
     # evaluator bookkeeping ------------------------------------------------------------
-    def live(self) -> List[str]:
-        present = sorted(set(self.evaluators()))
+    def _present_now(self, fresh: bool) -> List[str]:
+        asked, names = self._present
+        now = time.monotonic()
+        if fresh or now - asked >= self.presence_ttl_s:
+            names = sorted(set(self.evaluators()))
+            self._present = (now, names)
+        return names
+
+    def live(self, fresh: bool = False) -> List[str]:
+        """Evaluators present and not suspected (``fresh``: ask the graph now)."""
+        present = self._present_now(fresh)
         with self._cv:
             for name in list(self._suspects):
                 if name not in present:
@@ -246,6 +259,7 @@ class Dispatcher:
         """Re-arm after :meth:`cancel` (new run)."""
         self._cancel.clear()
         self._warned_local = False
+        self._present = (float("-inf"), [])
 
     def deliver(self, request_id: str, costs, evaluator: str = "") -> bool:
         """A result arrived; True if it was the first answer for its chunk."""
@@ -287,11 +301,11 @@ class Dispatcher:
         self.send(rid, chunk.rows)
 
     def _wait_for_evaluators(self) -> List[str]:
-        names = self.live()
+        names = self.live() or self.live(fresh=True)  # none known: ask the graph at once
         while not names and not self.fallback:
             if self._cancel.wait(0.2):
                 raise DispatchCancelled("cancelled while waiting for evaluators")
-            names = self.live()
+            names = self.live(fresh=True)
         return names
 
     def evaluate(self, run_id: str, rows: np.ndarray) -> np.ndarray:
@@ -345,7 +359,7 @@ class Dispatcher:
 
     def _redispatch(self, run_id: str, chunks: List[_Chunk], ch: _Chunk) -> None:
         self.stats["redispatched"] += 1
-        names = [n for n in self.live() if n != ch.assignee] or self.live()
+        names = [n for n in self.live(fresh=True) if n != ch.assignee] or self.live()
         c = chunks.index(ch)
         if names:
             who = names[(c + len(ch.ids)) % len(names)]

@@ -99,3 +99,36 @@ def test_dispatcher_falls_back_in_process():
     assert d.stats["local_rows"] == 2
     d2, sent2, _ = _dispatcher(set(), evaluators=())
     assert np.array_equal(d2.evaluate("run", rows), local(rows)) and not sent2
+
+
+def test_dispatcher_reuses_the_evaluator_list_within_its_ttl():
+    asked = []
+    present = ["a"]
+
+    def evaluators():
+        asked.append(list(present))
+        return list(present)
+    d = remote.Dispatcher(lambda rid, rows: d.deliver(rid, remote.encode_costs(rows[:, :2]), "a"),
+                          evaluators, lambda rows: rows[:, :2], presence_ttl_s=60.0)
+    rows = np.arange(8.0).reshape(4, 2)
+    for _ in range(3):
+        d.evaluate("run", rows)
+    assert len(asked) == 1  # one graph query for three batches
+    present.append("b")
+    d.evaluate("run", rows)
+    assert len(asked) == 1 and d.stats["requests"] == 4  # "b" not seen before the ttl ends
+    d.reset()  # a new run asks again
+    d.evaluate("run", rows)
+    assert len(asked) == 2 and d.stats["requests"] == 6
+
+
+def test_dispatcher_asks_the_graph_when_no_evaluator_is_cached():
+    present = []
+    d = remote.Dispatcher(lambda rid, rows: d.deliver(rid, remote.encode_costs(rows[:, :2]), "a"),
+                          lambda: list(present), lambda rows: rows[:, :2], presence_ttl_s=60.0)
+    rows = np.arange(4.0).reshape(2, 2)
+    d.evaluate("run", rows)
+    assert d.stats["local_rows"] == 2
+    present.append("a")  # an evaluator appears: used at the next batch despite the ttl
+    d.evaluate("run", rows)
+    assert d.stats["remote_rows"] == 2 and d.stats["requests"] == 1
