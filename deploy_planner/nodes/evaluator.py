@@ -74,7 +74,7 @@ class EvaluatorNode(Node):
         self.ready = threading.Event()
         self.counters = collections.Counter()
         self.busy_s = 0.0
-        self._busy_lock = threading.Lock()
+        self._stats_lock = threading.Lock()  # busy_s, n_answered, rows: callback and worker
         self.warm_up_s = 0.0
         self.create_timer(1.0, self._diagnostics)
         self._worker = threading.Thread(target=self._work, name="evaluator-worker", daemon=True)
@@ -189,34 +189,30 @@ class EvaluatorNode(Node):
             else:
                 self._handle(item, wait=True)
 
-    def _handle(self, item, wait: bool) -> None:
-        """Serve one request (text, or decoded by the callback that handed it over), timed;
-        a bad request becomes one error@1, a failure a log line."""
+    def _handle(self, text: str, wait: bool) -> None:
+        """Serve one request, timed; a bad request becomes one error@1, a failure a log line."""
         t0 = time.perf_counter()
         try:
-            self._serve(item, wait)
+            self._serve(text, wait)
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name,
-                          item if isinstance(item, str) else msg_adapters.encode(item))
+            publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name, text)
         except Exception as exc:  # noqa: BLE001 - one bad batch must not stop the node
             self.get_logger().error(f"evaluation failed: {exc!r}")
         finally:
-            with self._busy_lock:
+            with self._stats_lock:
                 self.busy_s += time.perf_counter() - t0
 
-    def _serve(self, item, wait: bool) -> None:
+    def _serve(self, text: str, wait: bool) -> None:
         """Answer a request. Without ``wait`` (the executor's callback), a request whose
-        problem is not built yet is handed to the worker, which waits for its documents."""
-        req = item if isinstance(item, msg_adapters.EvalRequest) else msg_adapters.decode_eval_request(item)
+        problem is not built yet is handed to the worker, which waits for its documents
+        (and decodes it again: that path is rare)."""
+        req = msg_adapters.decode_eval_request(text)
         if remote.request_assignee(req.request_id) not in ("*", self.get_name()):
             return
-        if not wait:
-            problem = self._built(req.problem.run_id)
-            if problem is None:
-                self._jobs.put(req)
-                return
-        else:
-            problem = self._problem(req.problem.run_id)
+        problem = self._problem(req.problem.run_id) if wait else self._built(req.problem.run_id)
+        if problem is None and not wait:
+            self._jobs.put(text)
+            return
         if problem is None:
             self.get_logger().warning(f"request {req.request_id}: {self._missing(req.problem.run_id)} "
                                       f"of run {req.problem.run_id} not received; not answered")
@@ -229,7 +225,7 @@ class EvaluatorNode(Node):
                                       costs=tuple(tuple(c) for c in remote.encode_costs(F)),
                                       evaluator=self.get_name())
         self.pub_result.publish(string(msg_adapters.encode(res)))
-        with self._busy_lock:
+        with self._stats_lock:
             self.n_answered += 1
             self.counters["rows"] += len(req.candidates)
 
