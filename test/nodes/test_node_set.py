@@ -38,6 +38,12 @@ def _finished(probe, n=1):
     return sum(d["state"] == "finished" for d in probe.docs(T.STATUS.name)) >= n
 
 
+def _planned(probe):
+    """A finished status and the plan: the probe's executor takes topics in its own order, and the
+    planner sends its status after at most 2 s of waiting for the plan's acknowledgement."""
+    return _finished(probe) and bool(probe.got[T.PLAN.name])
+
+
 @pytest.mark.timeout(120)
 def test_end_to_end_recorded_and_replanned(nodes, probe, tmp_path):
     bag = tmp_path / "run.mcap"
@@ -91,7 +97,7 @@ def test_two_evaluators_share_a_run(nodes, probe):
     names = _start(nodes, probe, evaluators=2)
     manifest, constraints = scenario(16, 8)
     _publish(probe, manifest, constraints)
-    probe.spin_until(lambda: _finished(probe), 60, "the run")
+    probe.spin_until(lambda: _planned(probe), 60, "the run")
     results = probe.docs(T.EVAL_RESULT.name)
     by = Counter(r["evaluator"] for r in results)
     assert set(by) == set(names) and min(by.values()) >= 5, by
@@ -110,6 +116,6 @@ def test_killed_evaluator_run_completes(nodes, probe):
     probe.spin_until(lambda: sum(r["evaluator"] == "evaluator_2" for r in probe.docs(T.EVAL_RESULT.name)) >= 3,
                      60, "evaluator_2 answering")
     nodes.kill("evaluator_2")
-    probe.spin_until(lambda: _finished(probe), 90, "the run to finish without evaluator_2")
+    probe.spin_until(lambda: _planned(probe), 90, "the run to finish without evaluator_2")
     assert probe.docs(T.PLAN.name)[-1]["plans"] == local_front(manifest, constraints)
     assert "re-sent to evaluator_1" in nodes.log("planner")
