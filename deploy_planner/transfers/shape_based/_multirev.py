@@ -91,6 +91,11 @@ def _candidate(mu, cur, rv_cur, far, eta, sun, radius, use_eclipse, end_l, backw
     """
     for j in range(5):
         mee_k[j] = cur[j] + eta * (far[j] - cur[j])
+    # L before the eclipse search: astro.eclipse reads it (its offset L - nu cancels it
+    # only up to round-off, and not at all when it is not finite); mee_k is a work array
+    # (np.empty on the first call), so without this the first search of a transfer read
+    # uninitialised memory (NaN there: NOT_CONVERGED at the first arc)
+    mee_k[5] = cur[5]
     l_in, l_out, has = shadow_points_near(mee_k, sun, radius, use_eclipse, cur[5], has_guess, g_in, g_out)
     if backward:
         mee_k[5] = l_out

@@ -126,3 +126,24 @@ def test_seed002_table_5_2_no_eclipse():
     assert leg.propellant[0] == pytest.approx(61.59, rel=0.05)
     assert leg.duration[0] / 86400.0 == pytest.approx(66.5, rel=0.10)
     assert leg.extras["n_rev"][0] == pytest.approx(214, rel=0.10)
+
+
+@pytest.mark.parametrize("garbage", [math.nan, math.inf, 1e17, 3.0])
+def test_candidate_does_not_read_the_work_arrays_true_longitude(garbage):
+    """_candidate fills mee_k (a work array, np.empty in the kernel) and searches its eclipse;
+    the search must not see what mee_k held before (astro.eclipse reads L: with NaN there the
+    first arc of the Table 5.2 equinox columns failed, NOT_CONVERGED, when the heap held a NaN)."""
+    from deploy_planner.transfers.shape_based._arc import padded_nodes
+    from deploy_planner.transfers.shape_based._multirev import _candidate
+
+    cur = geo(6.6108)
+    far = kep_to_mee(np.array([1.9012 * R_EARTH, 0.00095, 5.4 * D, 0.0, 0.0, 0.0]))
+    sun = sun_direction(2458928.6597222222)  # 2020-03-20 03:50 UTC: GEO is eclipsed
+    w = np.empty((7, padded_nodes(50)))
+    got = []
+    for fill in (0.0, garbage):
+        mee_k = np.full(6, fill)
+        got.append(_candidate(MU_EARTH, cur, mee_to_cart(MU_EARTH, cur), far, 1.0, sun, R_EARTH, True,
+                              math.nan, True, 3800.0, 800.0, w, 50, mee_k, False, 0.0, 0.0))
+    assert got[1][0] == OK and got[1][8]
+    assert got[1] == got[0]
