@@ -1,10 +1,11 @@
 """Wire schemas of deploy_planner: domain types <-> versioned JSON in std_msgs/String.
 
 Every document carries ``"schema": "<name>@<version>"``; the documents are
-manifest@1, constraints@1, eval_request@1, eval_result@1, plan@1, select@1,
-timeline@1, status@1 and error@1 (docs/wire_formats.md). Decoding validates
-and raises one :class:`DecodeError` whose ``path`` is the JSON path of the
-offending field. :mod:`msg_adapters.topics` holds the topic table and QoS.
+manifest@1, constraints@1, eval_request@2 (eval_request@1 is still read),
+eval_result@1, plan@1, select@1, timeline@1, status@1 and error@1
+(docs/wire_formats.md). Decoding validates and raises one :class:`DecodeError` whose
+``path`` is the JSON path of the offending field. :mod:`msg_adapters.topics` holds the
+topic table and QoS.
 
 Public surface::
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Any, Callable, Dict, Optional, Tuple
+from typing import Any, Callable, Dict, Mapping, Optional, Tuple
 
 from deploy_planner.model import Constraints, Manifest
 
@@ -30,23 +30,32 @@ from .schemas import validate
 
 @dataclass(frozen=True)
 class DocumentType:
-    """One wire document: its name, current version, Python type, encoder and builder."""
+    """One wire document: its name, current version, Python type, encoder and builder;
+    ``older``: builders of older versions still read (their JSON Schemas are
+    ``schemas.SCHEMAS["name@version"]``)."""
 
     name: str
     version: int
     type: type
     encode: Callable[[Any], Dict[str, Any]]
     build: Callable[[Dict[str, Any]], Any]
+    older: Mapping[int, Callable[[Dict[str, Any]], Any]] = None
 
     @property
     def schema(self) -> str:
         return f"{self.name}@{self.version}"
 
+    @property
+    def versions(self) -> Tuple[int, ...]:
+        """Versions decoded, oldest first (the last is the one written)."""
+        return tuple(sorted(self.older or ())) + (self.version,)
+
 
 DOCUMENTS: Dict[str, DocumentType] = {d.name: d for d in (
     DocumentType("manifest", 1, Manifest, _manifest.encode, _manifest.build_manifest),
     DocumentType("constraints", 1, Constraints, _constraints.encode, _constraints.build_constraints),
-    DocumentType("eval_request", 1, EvalRequest, _evaluation.encode_request, _evaluation.build_request),
+    DocumentType("eval_request", 2, EvalRequest, _evaluation.encode_request, _evaluation.build_request,
+                 older={1: _evaluation.build_request_v1}),
     DocumentType("eval_result", 1, EvalResult, _evaluation.encode_result, _evaluation.build_result),
     DocumentType("plan", 1, PlanSet, _plan.encode, _plan.build),
     DocumentType("select", 1, Selection, _selection.encode, _selection.build),
@@ -74,7 +83,8 @@ def encode(obj: Any, indent: Optional[int] = None) -> str:
 
 
 def parse_header(tree: Any, expected: Optional[str] = None) -> Tuple[DocumentType, str]:
-    """Check the ``schema`` field; returns the document type and the schema string."""
+    """Check the ``schema`` field; returns the document type and the schema string (whose
+    version is one the type reads)."""
     if not isinstance(tree, dict):
         raise DecodeError("$", "a document must be a JSON object")
     if "schema" not in tree:
@@ -89,9 +99,9 @@ def parse_header(tree: Any, expected: Optional[str] = None) -> Tuple[DocumentTyp
     doc_type = DOCUMENTS.get(name)
     if doc_type is None:
         raise DecodeError("$.schema", f"unknown schema {name!r}; known: {sorted(DOCUMENTS)}", text)
-    if version != doc_type.version:
+    if version not in doc_type.versions:
         raise DecodeError("$.schema", f"unsupported version {version} of {name}; "
-                          f"supported: {doc_type.version}", text)
+                          f"supported: {', '.join(map(str, doc_type.versions))}", text)
     if expected is not None and name != expected:
         raise DecodeError("$.schema", f"expected a {expected} document, got {text}", text)
     return doc_type, text
@@ -104,8 +114,11 @@ def decode_tree(tree: Any, expected: Optional[str] = None) -> Any:
     try:
         check_tree(tree)
         doc_type, text = parse_header(tree, expected)
-        validate(doc_type.name, tree, text)
-        return doc_type.build(tree)
+        if text == doc_type.schema:
+            validate(doc_type.name, tree, text)
+            return doc_type.build(tree)
+        validate(text, tree, text)  # an older version still read
+        return doc_type.older[int(text.rsplit("@", 1)[1])](tree)
     except DecodeError as exc:
         if exc.schema is None:
             exc.schema = peek

@@ -1,12 +1,21 @@
-"""eval_request@1 and eval_result@1: candidate batches and their costs.
+"""eval_request@2 (@1 still read) and eval_result@1: candidate batches and their costs.
 
-A request's candidates form a rectangular n x k matrix (every vector as long as
-the first). A result holds n cost pairs (propellant [kg], duration [d]) and,
-if present, exactly one list of legs per candidate.
+A request's candidates form a rectangular n x k matrix. eval_request@2 carries
+it as ``{"shape": [n, k], "float64_le": base64 of the n*k little-endian float64
+values, row by row}``; eval_request@1 as n JSON arrays of k numbers (recorded
+bags hold it). Writing and parsing a batch's numbers as JSON text was the largest
+part of a request's cost (docs/operations.md, "Evaluation protocol"); the bytes
+are the same float64 values, so both versions decode to the same request. A
+result holds n cost pairs (propellant [kg], duration [d]) and, if present,
+exactly one list of legs per candidate.
 """
 from __future__ import annotations
 
+import base64
+import binascii
 from typing import Any, Dict
+
+import numpy as np
 
 from ._common import decode_leg, encode_leg
 from .errors import DecodeError
@@ -14,7 +23,8 @@ from .messages import EvalRequest, EvalResult, ProblemRef
 
 REQUEST = "eval_request"
 RESULT = "eval_result"
-VERSION = 1
+VERSION = 1  # eval_result
+REQUEST_VERSION = 2
 
 
 def _problem(p: ProblemRef) -> Dict[str, str]:
@@ -22,10 +32,48 @@ def _problem(p: ProblemRef) -> Dict[str, str]:
 
 
 def encode_request(r: EvalRequest) -> Dict[str, Any]:
-    return {"schema": f"{REQUEST}@{VERSION}", "request_id": r.request_id,
+    """eval_request@2 (ValueError for a non-finite or ragged candidate matrix)."""
+    return {"schema": f"{REQUEST}@{REQUEST_VERSION}", "request_id": r.request_id,
+            "problem": _problem(r.problem), "candidates": encode_float64_matrix(r.candidates),
+            "want_legs": bool(r.want_legs)}
+
+
+def encode_request_v1(r: EvalRequest) -> Dict[str, Any]:
+    """eval_request@1 (what older planners sent and recorded bags hold)."""
+    return {"schema": f"{REQUEST}@1", "request_id": r.request_id,
             "problem": _problem(r.problem),
             "candidates": [[float(x) for x in row] for row in r.candidates],
             "want_legs": bool(r.want_legs)}
+
+
+def encode_float64_matrix(rows) -> Dict[str, Any]:
+    """``{"shape": [n, k], "float64_le": base64}`` of an n x k matrix of finite numbers."""
+    a = np.asarray(rows, dtype="<f8")
+    if a.ndim != 2:
+        raise ValueError(f"a candidate matrix must be n x k, got shape {a.shape}")
+    if not np.isfinite(a).all():
+        raise ValueError("a candidate matrix must hold finite numbers only")
+    return {"shape": [int(a.shape[0]), int(a.shape[1])],
+            "float64_le": base64.b64encode(np.ascontiguousarray(a).tobytes()).decode("ascii")}
+
+
+def float64_matrix(path: str, d: Dict[str, Any]):
+    """Rows (tuples of floats) of an eval_request@2 matrix whose schema is already checked."""
+    n, k = d["shape"]
+    text = d["float64_le"]
+    try:
+        raw = base64.b64decode(text, validate=True)
+    except (binascii.Error, ValueError) as exc:
+        raise DecodeError(f"{path}.float64_le", f"not base64 ({exc})") from None
+    if len(raw) != 8 * n * k:
+        raise DecodeError(f"{path}.float64_le", f"holds {len(raw)} bytes; shape {n} x {k} "
+                          f"needs {8 * n * k} (little-endian float64, row by row)")
+    a = np.frombuffer(raw, dtype="<f8").reshape(n, k)
+    bad = ~np.isfinite(a)
+    if bad.any():
+        j, i = (int(x) for x in np.argwhere(bad)[0])
+        raise DecodeError(f"{path}.float64_le", f"value [{j}][{i}] is not finite ({float(a[j, i])!r})")
+    return tuple(map(tuple, a.tolist()))
 
 
 #: Longest candidate vector accepted.
@@ -64,6 +112,14 @@ def number_matrix(path: str, rows, width=None):
 
 
 def build_request(d: Dict[str, Any]) -> EvalRequest:
+    """An eval_request@2 tree (schema-checked) as a request."""
+    return EvalRequest(request_id=d["request_id"], problem=ProblemRef(**d["problem"]),
+                       candidates=float64_matrix("$.candidates", d["candidates"]),
+                       want_legs=d.get("want_legs", False))
+
+
+def build_request_v1(d: Dict[str, Any]) -> EvalRequest:
+    """An eval_request@1 tree (schema-checked) as a request."""
     return EvalRequest(request_id=d["request_id"], problem=ProblemRef(**d["problem"]),
                        candidates=number_matrix("$.candidates", d["candidates"]),
                        want_legs=d.get("want_legs", False))

@@ -3,10 +3,12 @@
 The schemas state types, required fields, ranges and ``additionalProperties:
 false``; cross-field physics (periapsis above the surface, payload within
 capacity, order versus releases, epochs in sequence) is checked by hand in
-the per-document modules. Every schema is written for version 1.
+the per-document modules. Every schema is written for version 1, except
+eval_request's (version 2; version 1 is still read).
 """
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from typing import Any, Dict
 
@@ -92,12 +94,29 @@ CONSTRAINTS = _obj({
     "optimiser": {"type": "object"},
 }, required=("schema",))
 
-EVAL_REQUEST = _obj({
+EVAL_REQUEST_1 = _obj({
     **_HEADER,
     "request_id": ID,
     "problem": PROBLEM,
     # rows checked by hand (evaluation.number_matrix): jsonschema costs ~20 us per number
     "candidates": {"type": "array", "minItems": 1, "maxItems": 100000},
+    "want_legs": {"type": "boolean"},
+}, required=("schema", "request_id", "problem", "candidates"))
+
+#: eval_request@2: the candidate matrix as little-endian float64 bytes in base64 (the bytes'
+#: length and values are checked by hand, evaluation.float64_matrix).
+MATRIX = _obj({
+    "shape": {"type": "array", "prefixItems": [{"type": "integer", "minimum": 1, "maximum": 100000},
+                                               {"type": "integer", "minimum": 1, "maximum": 1000}],
+              "minItems": 2, "maxItems": 2},
+    "float64_le": {"type": "string", "minLength": 1},
+}, required=("shape", "float64_le"))
+
+EVAL_REQUEST = _obj({
+    **_HEADER,
+    "request_id": ID,
+    "problem": PROBLEM,
+    "candidates": MATRIX,
     "want_legs": {"type": "boolean"},
 }, required=("schema", "request_id", "problem", "candidates"))
 
@@ -182,11 +201,12 @@ ERROR = _obj({
     "node": {"type": "string", "maxLength": 128},
 }, required=("schema", "topic", "path", "reason", "raw"))
 
-#: schema name -> JSON Schema of its (only) version 1.
+#: schema name -> JSON Schema of its current version; "name@version" -> that of an older
+#: version still read (eval_request@1, which recorded bags hold).
 SCHEMAS: Dict[str, Dict[str, Any]] = {
     "manifest": MANIFEST, "constraints": CONSTRAINTS, "eval_request": EVAL_REQUEST,
     "eval_result": EVAL_RESULT, "plan": PLAN, "select": SELECT, "timeline": TIMELINE,
-    "status": STATUS, "error": ERROR,
+    "status": STATUS, "error": ERROR, "eval_request@1": EVAL_REQUEST_1,
 }
 
 
@@ -211,9 +231,59 @@ def validator(name: str):
 
 def validate(name: str, doc: Any, schema_text: str) -> None:
     """Validate ``doc`` against the schema ``name``; raise DecodeError at the offending path."""
+    plain = PLAIN.get(name)
+    if plain is not None and plain(doc):
+        return
     err = best_match(validator(name).iter_errors(doc))
     if err is not None:
         raise to_decode_error(err, schema_text)
+
+
+# -- plain documents of the evaluation round trip, accepted without jsonschema -----------------
+# jsonschema costs 0.05-0.08 ms per document whatever its size, paid twice per batch on the
+# evaluation round trip. These predicates accept only documents that certainly satisfy
+# EVAL_REQUEST / EVAL_RESULT (anything else, e.g. a result with legs, goes through jsonschema,
+# which also words the errors); test/msg_adapters/test_plain.py checks them against it.
+
+_CONTROL = re.compile("[\u0000-\u001f\u007f]")
+
+
+def _plain_id(x) -> bool:
+    return type(x) is str and 1 <= len(x) <= 128 and _CONTROL.search(x) is None
+
+
+def _plain_problem(p) -> bool:
+    return type(p) is dict and len(p) == 2 and _plain_id(p.get("run_id")) and _plain_id(p.get("manifest_id"))
+
+
+_REQUEST_KEYS = frozenset(("schema", "request_id", "problem", "candidates", "want_legs"))
+_RESULT_KEYS = frozenset(("schema", "request_id", "problem", "costs", "legs", "evaluator"))
+
+
+def _plain_eval_request(d) -> bool:
+    if type(d) is not dict or not d.keys() <= _REQUEST_KEYS or type(d.get("schema")) is not str:
+        return False
+    c = d.get("candidates")
+    if type(c) is not dict or len(c) != 2 or type(c.get("float64_le")) is not str or not c["float64_le"]:
+        return False
+    shape = c.get("shape")
+    if type(shape) is not list or len(shape) != 2 or type(shape[0]) is not int or type(shape[1]) is not int:
+        return False
+    return (1 <= shape[0] <= 100000 and 1 <= shape[1] <= 1000 and _plain_id(d.get("request_id"))
+            and _plain_problem(d.get("problem")) and type(d.get("want_legs", False)) is bool)
+
+
+def _plain_eval_result(d) -> bool:
+    if type(d) is not dict or not d.keys() <= _RESULT_KEYS or type(d.get("schema")) is not str:
+        return False
+    costs, who = d.get("costs"), d.get("evaluator", "")
+    return (type(costs) is list and 1 <= len(costs) <= 100000 and d.get("legs") is None
+            and type(who) is str and len(who) <= 128 and _plain_id(d.get("request_id"))
+            and _plain_problem(d.get("problem")))
+
+
+#: schema name -> predicate that accepts only valid documents (others: jsonschema decides).
+PLAIN = {"eval_request": _plain_eval_request, "eval_result": _plain_eval_result}
 
 
 def to_decode_error(err: ValidationError, schema_text: str = None) -> DecodeError:

@@ -79,9 +79,11 @@ TOPICS: Dict[str, Topic] = {t.name: t for t in (
 
 
 def topic_for_schema(schema_name: str) -> Topic:
-    """The topic that carries documents of ``schema_name`` (KeyError if none)."""
+    """The topic that carries documents of ``schema_name`` (``name`` or ``name@version``;
+    KeyError if none)."""
+    name = schema_name.split("@", 1)[0]
     for t in TOPICS.values():
-        if t.schema == schema_name:
+        if t.schema == name:
             return t
     raise KeyError(schema_name)
 

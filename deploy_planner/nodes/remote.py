@@ -10,13 +10,14 @@ evaluators and waits for their results. Both sides evaluate rows with
 :func:`evaluate_rows`, i.e. with the same kernels as offline planning, so the
 objectives are bit-identical to in-process evaluation.
 
-Row layout (one candidate of ``eval_request@1.candidates``)::
+Row layout (one candidate row of an eval_request)::
 
     [prefix state (S values) | order block (r satellite indices) | leg variables (r*k)]
 
 ``S`` and ``k`` follow from the manifest and constraints both sides hold, so
 ``r = (width - S) / (1 + k)``. State entries that JSON cannot carry are mapped
-to sentinels (NaN -> -1e300, +inf -> 1e300, -inf -> -1e299); no physical state
+to sentinels (NaN -> -1e300, +inf -> 1e300, -inf -> -1e299; eval_request@2 carries float64
+bytes but keeps the rule that every value is finite); no physical state
 value comes near them. Costs of failed candidates (any non-finite objective)
 travel as ``[-1, -1]`` (real costs are >= 0) and become ``inf`` again.
 

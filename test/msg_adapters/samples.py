@@ -1,4 +1,9 @@
-"""Small valid documents of every schema, as JSON-ready dicts (fresh copies per call)."""
+"""Small valid documents of every schema, as JSON-ready dicts (fresh copies per call).
+
+Keys are schema names; ``"name@version"`` keys are a second version of one schema (the
+``eval_request`` sample is version 1, the one with text candidates, and ``"eval_request@2"``
+the same request as the planner writes it now).
+"""
 import json
 
 _ORBIT = {"a": 1.1, "e": 0.001, "i": 97.5, "raan": 10.0, "argp": 0.0, "nu": 0.0}
@@ -30,6 +35,11 @@ _SAMPLES = {
     },
     "eval_request": {"schema": "eval_request@1", "request_id": "req-7", "problem": _PROBLEM,
                      "candidates": [[0.1, 0.2, 3.0], [0.5, 0.6, 1.0]], "want_legs": True},
+    # the candidates above as little-endian float64, base64
+    "eval_request@2": {"schema": "eval_request@2", "request_id": "req-7", "problem": _PROBLEM,
+                       "candidates": {"shape": [2, 3], "float64_le": "mpmZmZmZuT+amZmZmZnJPwAAAAAAAAh"
+                                                                     "AAAAAAAAA4D8zMzMzMzPjPwAAAAAAAPA/"},
+                       "want_legs": True},
     "eval_result": {"schema": "eval_result@1", "request_id": "req-7", "problem": _PROBLEM,
                     "costs": [[120.0, 80.5], [99.0, 120.25]], "legs": [[_LEG], [_LEG, _LEG]],
                     "evaluator": "evaluator-1"},

@@ -13,9 +13,9 @@ BLOCKS = re.findall(r"```(json|yaml)\n(.*?)```", DOC.read_text(encoding="utf-8")
 
 
 def test_doc_has_examples_of_every_schema():
-    seen = {re.search(r'"schema": "([a-z_]+)@1"', body).group(1)
+    seen = {re.search(r'"schema": "([a-z_]+@[0-9]+)"', body).group(1)
             for kind, body in BLOCKS if kind == "json"}
-    assert seen == set(DOCUMENTS)
+    assert seen == {f"{d.name}@{v}" for d in DOCUMENTS.values() for v in d.versions}
 
 
 @pytest.mark.parametrize("kind,body", BLOCKS, ids=[f"{k}{i}" for i, (k, _) in enumerate(BLOCKS)])
@@ -28,5 +28,8 @@ def test_topic_table_matches_doc():
     text = DOC.read_text(encoding="utf-8")
     for t in TOPICS.values():
         q = t.qos
-        row = f"| `{t.name}` | {t.schema}@1 | {q['history']} {q['depth']}, {q['reliability']}, {q['durability']} |"
+        d = DOCUMENTS[t.schema]
+        read = "" if len(d.versions) == 1 else f" ({', '.join(f'@{v}' for v in d.versions[:-1])} read)"
+        row = (f"| `{t.name}` | {d.schema}{read} | {q['history']} {q['depth']}, {q['reliability']}, "
+               f"{q['durability']} |")
         assert row in text, row

@@ -1,6 +1,8 @@
 """Named hostile inputs: each raises DecodeError with the JSON path of the offending field."""
+import base64
 import json
 
+import numpy as np
 import pytest
 
 import msg_adapters as ma
@@ -380,3 +382,91 @@ def test_report_of_a_rejection():
         ma.decode('{"schema": "plan@1", "plans": [')
     rep = ma.report(err.value, "/deploy/plan", '{"schema": "plan@1", "plans": [')
     assert rep.source_schema == "plan@1" and rep.path == "$" and not rep.raw_truncated
+
+
+# -- eval_request@2: the binary candidate matrix ------------------------------------------
+
+def _matrix_doc(values=None, shape=None):
+    doc = sample("eval_request@2")
+    if values is not None:
+        a = np.asarray(values, dtype="<f8")
+        doc["candidates"] = {"shape": list(a.shape) if shape is None else shape,
+                             "float64_le": base64.b64encode(a.tobytes()).decode("ascii")}
+    return doc
+
+
+def test_eval_request_versions_decode_to_the_same_request():
+    assert ma.decode(json.dumps(sample("eval_request@2"))) == ma.decode(json.dumps(sample("eval_request")))
+
+
+@pytest.mark.parametrize("value", [float("nan"), float("inf"), -float("inf")])
+def test_binary_matrix_non_finite_value_is_named(value):
+    _raises(_matrix_doc([[0.1, 0.2, 3.0], [0.5, value, 1.0]]), "$.candidates.float64_le",
+            "value [1][1] is not finite")
+
+
+@pytest.mark.parametrize("shape,needs", [([2, 2], "needs 32"), ([3, 3], "needs 72"), ([1, 6], None)])
+def test_binary_matrix_length_must_match_its_shape(shape, needs):
+    doc = _matrix_doc([[0.1, 0.2, 3.0], [0.5, 0.6, 1.0]], shape=shape)
+    if needs is None:  # 6 values read as one row of 6: a valid, different request
+        assert ma.decode(json.dumps(doc)).candidates == ((0.1, 0.2, 3.0, 0.5, 0.6, 1.0),)
+    else:
+        _raises(doc, "$.candidates.float64_le", needs)
+
+
+@pytest.mark.parametrize("text,reason", [("!!!!", "not base64"), ("AAAAAAAAAAA", "not base64"),
+                                         ("AAAA AAAAAAA=", "not base64"), ("", "too short")])
+def test_binary_matrix_must_be_strict_base64(text, reason):
+    doc = sample("eval_request@2")
+    doc["candidates"] = {"shape": [1, 1], "float64_le": text}
+    _raises(doc, "$.candidates.float64_le", reason)
+
+
+@pytest.mark.parametrize("keys,value,path", [
+    (("candidates", "shape"), [2], "$.candidates.shape"),
+    (("candidates", "shape"), [2, 3, 1], "$.candidates.shape"),
+    (("candidates", "shape", 1), 3.0, "$.candidates.shape[1]"),
+    (("candidates", "shape", 0), 0, "$.candidates.shape[0]"),
+    (("candidates", "shape", 1), 1001, "$.candidates.shape[1]"),
+    (("candidates", "shape", 0), True, "$.candidates.shape[0]"),
+    (("candidates", "float64_le"), 12, "$.candidates.float64_le"),
+    (("candidates", "rows"), 2, "$.candidates.rows"),
+    (("candidates",), [[0.1, 0.2, 3.0]], "$.candidates"),
+])
+def test_binary_matrix_fields(keys, value, path):
+    doc = sample("eval_request@2")
+    node = doc
+    for k in keys[:-1]:
+        node = node[k]
+    node[keys[-1]] = value
+    _raises(doc, path)
+
+
+def test_binary_matrix_missing_fields():
+    for field in ("shape", "float64_le"):
+        doc = sample("eval_request@2")
+        del doc["candidates"][field]
+        _raises(doc, f"$.candidates.{field}", "missing")
+
+
+def test_version_1_candidates_are_rejected_under_version_2_and_vice_versa():
+    doc = sample("eval_request")
+    doc["schema"] = "eval_request@2"
+    _raises(doc, "$.candidates", "object")
+    doc = sample("eval_request@2")
+    doc["schema"] = "eval_request@1"
+    _raises(doc, "$.candidates", "array")
+
+
+def test_unsupported_eval_request_version_lists_the_supported_ones():
+    doc = sample("eval_request@2")
+    doc["schema"] = "eval_request@3"
+    _raises(doc, "$.schema", "supported: 1, 2")
+
+
+def test_encoding_a_non_finite_candidate_fails():
+    req = ma.decode(json.dumps(sample("eval_request@2")))
+    bad = ma.EvalRequest(request_id=req.request_id, problem=req.problem,
+                         candidates=((0.1, float("nan"), 3.0),))
+    with pytest.raises(ValueError, match="finite"):
+        ma.encode(bad)

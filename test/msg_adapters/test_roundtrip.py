@@ -21,7 +21,7 @@ def test_round_trip(name):
     @given(BY_SCHEMA[name])
     def check(obj):
         text = ma.encode(obj)
-        assert f'"schema":"{name}@1"' in text
+        assert f'"schema":"{DOCUMENTS[name].schema}"' in text
         back = ma.decode(text)
         assert back == obj
         assert type(back) is type(obj)
@@ -49,3 +49,15 @@ def test_other_decoders_refuse(name):
     with pytest.raises(ma.DecodeError) as err:
         getattr(ma, f"decode_{other}")(text)
     assert err.value.path == "$.schema"
+
+
+@SETTINGS
+@given(BY_SCHEMA["eval_request"])
+def test_eval_request_version_1_decodes_to_the_same_request(obj):
+    """Recorded bags hold eval_request@1: both versions carry the same float64 values."""
+    from msg_adapters._tree import dumps
+    from msg_adapters.evaluation import encode_request_v1
+
+    text = dumps(encode_request_v1(obj))
+    assert '"schema":"eval_request@1"' in text
+    assert ma.decode_eval_request(text) == obj == ma.decode_eval_request(ma.encode(obj))
