@@ -1,7 +1,7 @@
 """Transfer evaluator node: stateless batch evaluation for the planner.
 
 It holds the recent manifests and constraints (from their latched topics, by
-digest) and answers the eval_request@1 batches addressed to it (request id
+digest) and answers the eval_request batches addressed to it (request id
 ``...@<its node name>`` or ``...@*``) with eval_result@1 costs, computed by
 :func:`deploy_planner.nodes.remote.evaluate_rows` (the kernels of offline
 planning). The problem of a request is found from its run id
@@ -31,6 +31,7 @@ from typing import Optional
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
+from rclpy.subscription_content_filter_options import ContentFilterOptions
 from std_msgs.msg import String
 
 import msg_adapters
@@ -45,6 +46,25 @@ from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_error,
 _REQUEST_ID = re.compile(r'"request_id"\s*:\s*"((?:[^"\\]|\\.){1,256})"')
 
 
+def request_filter(name: str) -> ContentFilterOptions:
+    """DDS content filter of the requests addressed to evaluator ``name`` or to any (``@*``).
+
+    A request id ends with ``@<evaluator>``; JSON writes it as ``"request_id":"...@name"``, and
+    the planner writes ``"problem"`` next (base64 and numbers hold no ``@``). Fast DDS's
+    ``LIKE`` takes ``%`` and ``*`` for any run of characters and ``_`` and ``?`` for one (no
+    escape), so ``@*`` is matched as ``@_","problem"`` (``_`` rather than a literal ``*``; the
+    ``"problem"`` after it keeps the schema's ``eval_request@2"`` out), and ``evaluator_1``
+    also matches ``evaluatorX1``. The filter may thus let through a few requests for others,
+    which :meth:`EvaluatorNode._on_request` still skips (counter ``skipped``); it never drops
+    one of this node's that the planner sends. Fast DDS filters on the writer's side, so a
+    request addressed elsewhere is not sent to this node at all (docs/operations.md,
+    "Evaluation protocol"). A writer that orders the fields otherwise reaches evaluators started
+    with ``filter_requests:=false``.
+    """
+    return ContentFilterOptions(filter_expression="data LIKE %0 OR data LIKE %1",
+                                expression_parameters=[f"'%@{name}\"%'", "'%@_\",\"problem\"%'"])
+
+
 class EvaluatorNode(Node):
     """See the module docstring."""
 
@@ -57,14 +77,21 @@ class EvaluatorNode(Node):
         self.warm = declare(self, "warm_up", True, "load the leg kernels at start, before serving")
         self.workers = declare(self, "workers", 0, "threads per batch for shape-based legs "
                                "(0: the constraints' optimiser.workers, else the machine's cores)")
+        self.filter_requests = declare(self, "filter_requests", True,
+                                       "ask DDS for only the requests addressed to this node "
+                                       "(a content-filtered subscription)")
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_result = self.create_publisher(String, T.EVAL_RESULT.name, qos(T.EVAL_RESULT))
         self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
         self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
                                  qos(T.CONSTRAINTS, INPUT_DEPTH))
-        self.create_subscription(String, T.EVAL_REQUEST.name, self._on_request,
-                                 qos(T.EVAL_REQUEST, INPUT_DEPTH))
+        self.requests = self.create_subscription(
+            String, T.EVAL_REQUEST.name, self._on_request, qos(T.EVAL_REQUEST, INPUT_DEPTH),
+            content_filter_options=request_filter(self.get_name()) if self.filter_requests else None)
+        if self.filter_requests and not self.requests.is_cft_enabled:
+            self.get_logger().warning("the middleware does not filter content: every request reaches "
+                                      "this node, which skips those addressed to others")
         self._docs = threading.Condition()
         self._manifests: "collections.OrderedDict[str, str]" = collections.OrderedDict()
         self._constraints: "collections.OrderedDict[str, str]" = collections.OrderedDict({digest(""): ""})
@@ -157,6 +184,7 @@ class EvaluatorNode(Node):
     def _on_request(self, msg: String) -> None:
         m = _REQUEST_ID.search(msg.data[:4096])
         if m is not None and remote.request_assignee(m.group(1)) not in ("*", self.get_name()):
+            self.counters["skipped"] += 1
             return  # addressed to another evaluator: cheap skip without decoding the batch
         if self.ready.is_set():
             self._handle(msg.data, wait=False)
@@ -234,7 +262,8 @@ class EvaluatorNode(Node):
         st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f"deploy_planner/{self.get_name()}",
                               message="ready" if ready else "warming up", hardware_id="")
         values = {"answered": self.n_answered, "busy_s": f"{self.busy_s:.3f}",
-                  "warm_up_s": f"{self.warm_up_s:.3f}", "queued": self._jobs.qsize(), **self.counters}
+                  "warm_up_s": f"{self.warm_up_s:.3f}", "queued": self._jobs.qsize(),
+                  "content_filter": self.requests.is_cft_enabled, **self.counters}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         arr = DiagnosticArray()
         arr.header.stamp = self.get_clock().now().to_msg()

@@ -304,7 +304,9 @@ class PlannerNode(Node):
         doc = msg_adapters.encode(msg_adapters.PlanSet(run_id=job.run_id, manifest_id=job.manifest.id,
                                                        plans=plans, body=job.manifest.body))
         self.pub_plan.publish(string(doc))
-        self.pub_plan.wait_for_all_acked(Duration(seconds=2.0))
+        if not self.pub_plan.wait_for_all_acked(Duration(seconds=2.0)):
+            self.get_logger().warning(f"run {job.run_id}: the plan was not acknowledged by all "
+                                      f"{self.pub_plan.get_subscription_count()} readers within 2 s")
         self.counters["plans"] += 1
         self._status(job.run_id, "finished", 0 if p is None else p.generation, info.n_evaluations,
                      len(plans), hv, 0.0)

@@ -44,6 +44,12 @@ def _planned(probe):
     return _finished(probe) and bool(probe.got[T.PLAN.name])
 
 
+def _run_seen(probe):
+    """What the probe holds of the run (for a timeout's message)."""
+    return (f"statuses {Counter(d['state'] for d in probe.docs(T.STATUS.name))}, "
+            f"{len(probe.got[T.PLAN.name])} plans")
+
+
 @pytest.mark.timeout(120)
 def test_end_to_end_recorded_and_replanned(nodes, probe, tmp_path):
     bag = tmp_path / "run.mcap"
@@ -116,6 +122,9 @@ def test_killed_evaluator_run_completes(nodes, probe):
     probe.spin_until(lambda: sum(r["evaluator"] == "evaluator_2" for r in probe.docs(T.EVAL_RESULT.name)) >= 3,
                      60, "evaluator_2 answering")
     nodes.kill("evaluator_2")
-    probe.spin_until(lambda: _planned(probe), 90, "the run to finish without evaluator_2")
+    try:
+        probe.spin_until(lambda: _planned(probe), 90, "the run to finish without evaluator_2")
+    except AssertionError as exc:
+        raise AssertionError(f"{exc}; {_run_seen(probe)}; planner log:\n{nodes.log('planner')}") from None
     assert probe.docs(T.PLAN.name)[-1]["plans"] == local_front(manifest, constraints)
     assert "re-sent to evaluator_1" in nodes.log("planner")
