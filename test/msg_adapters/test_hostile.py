@@ -11,6 +11,15 @@ from msg_adapters._tree import MAX_DOCUMENT_CHARS
 from .samples import NAMES, sample
 
 
+def _set(doc, keys, value):
+    """``doc`` with the field at ``keys`` (a path of keys and indices) set to ``value``."""
+    node = doc
+    for k in keys[:-1]:
+        node = node[k]
+    node[keys[-1]] = value
+    return doc
+
+
 def _raises(doc_or_text, path, reason_part="", **kw):
     text = doc_or_text if isinstance(doc_or_text, (str, bytes)) else json.dumps(doc_or_text)
     with pytest.raises(ma.DecodeError) as err:
@@ -160,11 +169,7 @@ def test_missing_required_fields(where, field):
 ])
 def test_wrong_types_and_values(name, keys, value, path):
     doc = sample(name)
-    node = doc
-    for k in keys[:-1]:
-        node = node[k]
-    node[keys[-1]] = value
-    _raises(doc, path)
+    _raises(_set(doc, keys, value), path)
 
 
 # -- numbers -----------------------------------------------------------------------------
@@ -272,11 +277,7 @@ def test_heliocentric_surface_uses_the_sun():
 ])
 def test_negative_masses(keys, value, path):
     doc = sample("manifest")
-    node = doc
-    for k in keys[:-1]:
-        node = node[k]
-    node[keys[-1]] = value
-    _raises(doc, path)
+    _raises(_set(doc, keys, value), path)
 
 
 def test_payload_over_capacity():
@@ -435,11 +436,7 @@ def test_binary_matrix_must_be_strict_base64(text, reason):
 ])
 def test_binary_matrix_fields(keys, value, path):
     doc = sample("eval_request@2")
-    node = doc
-    for k in keys[:-1]:
-        node = node[k]
-    node[keys[-1]] = value
-    _raises(doc, path)
+    _raises(_set(doc, keys, value), path)
 
 
 def test_binary_matrix_missing_fields():
