@@ -82,9 +82,9 @@ def encode(obj: Any, indent: Optional[int] = None) -> str:
     return dumps(encode_doc(obj), indent=indent)
 
 
-def parse_header(tree: Any, expected: Optional[str] = None) -> Tuple[DocumentType, str]:
-    """Check the ``schema`` field; returns the document type and the schema string (whose
-    version is one the type reads)."""
+def parse_header(tree: Any, expected: Optional[str] = None) -> Tuple[DocumentType, str, int]:
+    """Check the ``schema`` field; returns the document type, the schema string and its
+    version (one the type reads)."""
     if not isinstance(tree, dict):
         raise DecodeError("$", "a document must be a JSON object")
     if "schema" not in tree:
@@ -92,7 +92,7 @@ def parse_header(tree: Any, expected: Optional[str] = None) -> Tuple[DocumentTyp
     text = tree["schema"]
     if not isinstance(text, str):
         raise DecodeError("$.schema", "must be a string 'name@version'")
-    m = _SCHEMA_RE.match(text)
+    m = _SCHEMA_RE.fullmatch(text)
     if not m:
         raise DecodeError("$.schema", f"{text[:64]!r} is not of the form 'name@version'")
     name, version = m.group(1), int(m.group(2))
@@ -104,7 +104,7 @@ def parse_header(tree: Any, expected: Optional[str] = None) -> Tuple[DocumentTyp
                           f"supported: {', '.join(map(str, doc_type.versions))}", text)
     if expected is not None and name != expected:
         raise DecodeError("$.schema", f"expected a {expected} document, got {text}", text)
-    return doc_type, text
+    return doc_type, text, version
 
 
 def decode_tree(tree: Any, expected: Optional[str] = None) -> Any:
@@ -113,12 +113,12 @@ def decode_tree(tree: Any, expected: Optional[str] = None) -> Any:
     peek = peek[:128] if isinstance(peek, str) else None
     try:
         check_tree(tree)
-        doc_type, text = parse_header(tree, expected)
-        if text == doc_type.schema:
+        doc_type, text, version = parse_header(tree, expected)
+        if version == doc_type.version:
             validate(doc_type.name, tree, text)
             return doc_type.build(tree)
-        validate(text, tree, text)  # an older version still read
-        return doc_type.older[int(text.rsplit("@", 1)[1])](tree)
+        validate(f"{doc_type.name}@{version}", tree, text)  # an older version still read
+        return doc_type.older[version](tree)
     except DecodeError as exc:
         if exc.schema is None:
             exc.schema = peek

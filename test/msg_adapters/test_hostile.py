@@ -467,3 +467,10 @@ def test_encoding_a_non_finite_candidate_fails():
                          candidates=((0.1, float("nan"), 3.0),))
     with pytest.raises(ValueError, match="finite"):
         ma.encode(bad)
+
+
+@pytest.mark.parametrize("name", ["plan", "eval_request", "eval_request@2", "manifest"])
+def test_schema_with_a_trailing_newline_is_rejected(name):
+    doc = sample(name)
+    doc["schema"] += "\n"
+    _raises(doc, "$.schema", "not of the form")
