@@ -6,6 +6,7 @@ swaps) and text mutations (truncation, byte flips, insertions, duplicate
 keys, invalid UTF-8). Any exception other than DecodeError fails the test,
 and an accepted document must survive a second encode/decode unchanged.
 """
+import copy
 import json
 import math
 import random
@@ -22,6 +23,13 @@ HOSTILE = [None, True, False, 0, -1, 1, 2 ** 31, 2 ** 64, -2 ** 70, 0.5, -1e-300
            float("nan"), float("inf"), float("-inf"), "", "x", "x" * 300, "\u0000", "\ud800",
            "manifest@1", "NaN", "2026-02-30T00:00:00Z", [], [[]], [1, "a", None], {}, {"a": {}},
            {"schema": "manifest@1"}, 360.0, 179.9, 24.0, 0.999999, 1.0, 1e-9]
+
+
+def _hostile(rng: random.Random):
+    """A fresh copy of one HOSTILE value: a mutation must not change the list (a value put
+    in one document and then mutated in it would reach later documents and tests, and once
+    made a document that contains itself)."""
+    return copy.deepcopy(rng.choice(HOSTILE))
 
 
 def _nodes(tree, path=()):
@@ -46,7 +54,7 @@ def mutate_tree(rng: random.Random, doc):
     op = rng.randrange(8)
     if not path:
         if op < 4:
-            doc["extra_field"] = rng.choice(HOSTILE)
+            doc["extra_field"] = _hostile(rng)
         else:
             doc["schema"] = rng.choice(["manifest@2", "plan@1", "status@1", "nope@1", 1, None])
         return doc
@@ -54,11 +62,11 @@ def mutate_tree(rng: random.Random, doc):
     if op == 0:
         del parent[key]
     elif op == 1:
-        parent[key] = rng.choice(HOSTILE)
+        parent[key] = _hostile(rng)
     elif op == 2 and isinstance(node, (int, float)) and not isinstance(node, bool):
         parent[key] = -node if rng.random() < 0.5 else node * rng.choice([0, 2, 10, 1e6, 1e-6])
     elif op == 3 and isinstance(node, dict):
-        node[rng.choice(["zz", "schema", "a", "id", ""])] = rng.choice(HOSTILE)
+        node[rng.choice(["zz", "schema", "a", "id", ""])] = _hostile(rng)
     elif op == 4 and isinstance(node, list) and node:
         node.append(json.loads(json.dumps(rng.choice(node))))  # repeated element (duplicate ids)
     elif op == 5:
@@ -139,3 +147,13 @@ def test_fuzz_yaml_front_end():
 
 def test_hostile_values_list_is_hostile():
     assert any(isinstance(v, float) and math.isnan(v) for v in HOSTILE)
+
+
+def test_mutations_leave_the_hostile_values_unchanged():
+    before = json.dumps(HOSTILE, allow_nan=True)
+    rng = random.Random(SEED + 2)
+    for n in range(2000):
+        doc = sample(NAMES[n % len(NAMES)])
+        for _ in range(3):
+            doc = mutate_tree(rng, doc)
+    assert json.dumps(HOSTILE, allow_nan=True) == before

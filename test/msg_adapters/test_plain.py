@@ -46,8 +46,7 @@ def test_plain_accepts_only_schema_valid_documents(name):
     for _ in range(3000):
         doc = SOURCES[name]()
         for _ in range(rng.choice([1, 1, 2, 3])):
-            # a copy after each step: the mutator may insert shared (hostile) objects
-            doc = json.loads(json.dumps(mutate_tree(rng, doc), allow_nan=True))
+            doc = mutate_tree(rng, doc)
         try:
             tree = parse_json(json.dumps(doc, allow_nan=True))
             check_tree(tree)
