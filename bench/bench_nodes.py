@@ -249,7 +249,8 @@ PING_SAMPLES = 200
 
 
 def _request_text(rows: int = 20) -> str:
-    """An eval_request@1 of ``rows`` candidates of the scenario (one generation's batch)."""
+    """An eval_request (the version the planner writes) of ``rows`` candidates of the scenario
+    (one generation's batch)."""
     import numpy as np
 
     import msg_adapters
@@ -271,7 +272,8 @@ def _request_text(rows: int = 20) -> str:
 
 def transport_floor(domain_id: int, logdir: str) -> dict:
     """Round trip of one batch's messages through rclpy and Fast DDS alone: a request the size of
-    a 20-candidate eval_request@1 to an echo process (bench/echo_node.py) and a 1 kB answer,
+    a 20-candidate eval_request (as the planner writes it: 9.6 kB at version 1, 10.7 kB at 2) to an
+    echo process (bench/echo_node.py) and a 1 kB answer,
     published from a worker thread and awaited on an event set by the executor's callback, as the
     planner does; nothing is encoded, decoded or evaluated. Returns median, p10, p90 [ms]."""
     import threading

@@ -46,21 +46,30 @@ from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_error,
 _REQUEST_ID = re.compile(r'"request_id"\s*:\s*"((?:[^"\\]|\\.){1,256})"')
 
 
-def request_filter(name: str) -> ContentFilterOptions:
-    """DDS content filter of the requests addressed to evaluator ``name`` or to any (``@*``).
+#: Fast DDS matches a filter's string field on its first 255 bytes only (its filter values are
+#: 255-character strings); the request id and the ``","problem"`` after it must end there.
+FILTER_WINDOW = 255
+#: Longest node name for which they do (test/nodes/test_evaluator.py checks the longest run id).
+FILTER_MAX_NAME = 64
 
-    A request id ends with ``@<evaluator>``; JSON writes it as ``"request_id":"...@name"``, and
-    the planner writes ``"problem"`` next (base64 and numbers hold no ``@``). Fast DDS's
-    ``LIKE`` takes ``%`` and ``*`` for any run of characters and ``_`` and ``?`` for one (no
-    escape), so ``@*`` is matched as ``@_","problem"`` (``_`` rather than a literal ``*``; the
-    ``"problem"`` after it keeps the schema's ``eval_request@2"`` out), and ``evaluator_1``
-    also matches ``evaluatorX1``. The filter may thus let through a few requests for others,
-    which :meth:`EvaluatorNode._on_request` still skips (counter ``skipped``); it never drops
-    one of this node's that the planner sends. Fast DDS filters on the writer's side, so a
-    request addressed elsewhere is not sent to this node at all (docs/operations.md,
-    "Evaluation protocol"). A writer that orders the fields otherwise reaches evaluators started
-    with ``filter_requests:=false``.
+
+def request_filter(name: str) -> Optional[ContentFilterOptions]:
+    """DDS content filter of the requests addressed to evaluator ``name`` or to any (``@*``);
+    None (no filter) for a name longer than :data:`FILTER_MAX_NAME`.
+
+    The planner writes ``{"schema":"eval_request@2","request_id":"...@name","problem":...``:
+    the id ends within :data:`FILTER_WINDOW` bytes. Fast DDS's ``LIKE`` takes ``%`` and ``*``
+    for any run of characters and ``_`` and ``?`` for one (no escape), so ``@*`` is matched as
+    ``@_","problem"`` (the ``"problem"`` after it keeps the schema's ``eval_request@2"`` out),
+    and ``evaluator_1`` also matches ``evaluatorX1``. The filter may thus let through a few
+    requests for others, which :meth:`EvaluatorNode._on_request` still skips (counter
+    ``skipped``); it never drops one of this node's that the planner sends. Fast DDS filters on
+    the writer's side, so a request addressed elsewhere is not sent to this node at all
+    (docs/operations.md, "Evaluation protocol"). A writer that orders the fields otherwise
+    reaches evaluators started with ``filter_requests:=false``.
     """
+    if len(name) > FILTER_MAX_NAME:
+        return None
     return ContentFilterOptions(filter_expression="data LIKE %0 OR data LIKE %1",
                                 expression_parameters=[f"'%@{name}\"%'", "'%@_\",\"problem\"%'"])
 
@@ -90,8 +99,9 @@ class EvaluatorNode(Node):
             String, T.EVAL_REQUEST.name, self._on_request, qos(T.EVAL_REQUEST, INPUT_DEPTH),
             content_filter_options=request_filter(self.get_name()) if self.filter_requests else None)
         if self.filter_requests and not self.requests.is_cft_enabled:
-            self.get_logger().warning("the middleware does not filter content: every request reaches "
-                                      "this node, which skips those addressed to others")
+            self.get_logger().warning("requests are not filtered by the middleware (unsupported, or "
+                                      f"a node name over {FILTER_MAX_NAME} characters): every request "
+                                      "reaches this node, which skips those addressed to others")
         self._docs = threading.Condition()
         self._manifests: "collections.OrderedDict[str, str]" = collections.OrderedDict()
         self._constraints: "collections.OrderedDict[str, str]" = collections.OrderedDict({digest(""): ""})

@@ -51,12 +51,29 @@ def test_requests_reach_the_addressed_evaluator_only(nodes, probe):
                           ["evaluator_1", "evaluator_2", "*", "evaluatorX1", "e"]):
         probe.publish(T.EVAL_REQUEST, text)
     probe.spin_until(lambda: len(probe.got[T.EVAL_RESULT.name]) >= 2, 30, "two answers")
-    probe.spin_until(lambda: diag.get(key, {}).get("answered") == "2", 10, "the counters")
-    probe.spin_for(0.5)
+    # the diagnostics (1 s timer) may come between two requests' callbacks: wait for both counts
+    probe.spin_until(lambda: diag.get(key, {}).get("answered") == "2"
+                     and diag[key].get("skipped") == "2", 10, "the counters")
+    probe.spin_for(1.5)  # one more diagnostics period: nothing else answered or skipped
+    assert diag[key].get("answered") == "2" and diag[key].get("skipped") == "2", diag[key]
     answered = sorted(d["request_id"].rsplit("@", 1)[1] for d in probe.docs(T.EVAL_RESULT.name))
     assert answered == ["*", "evaluator_1"]
     # evaluatorX1 (LIKE's "_" is a wildcard) and "e" (a one-character name, like "*") pass the
-    # filter and are skipped by the node; evaluator_2's request is not delivered at all
-    assert diag[key].get("skipped") == "2", diag[key]
+    # filter and are skipped by the node (skipped == 2); evaluator_2's request is not delivered
     assert not probe.got[T.ERRORS.name]
     assert all(json.loads(t)["schema"] == "eval_request@2" for t in probe.got[T.EVAL_REQUEST.name])
+
+
+def test_the_request_id_ends_within_the_filter_window():
+    """The longest run id the planner makes and the longest filtered name still end, with the
+    ``","problem"`` the filter looks for, within the bytes Fast DDS matches."""
+    from deploy_planner.nodes.evaluator import FILTER_MAX_NAME, FILTER_WINDOW, request_filter
+
+    run_id = make_run_id("m" * 200, "x", "y", 10 ** 9, 2 ** 63 - 1)
+    name = "e" * FILTER_MAX_NAME
+    req = msg_adapters.EvalRequest(request_id=f"{run_id}/{10 ** 9}.99.99@{name}",
+                                   problem=msg_adapters.ProblemRef(run_id=run_id, manifest_id="m" * 128),
+                                   candidates=((1.0,),))
+    text = msg_adapters.encode(req).encode("utf-8")
+    assert text.index(f'@{name}","problem"'.encode()) + len(name) + 12 <= FILTER_WINDOW
+    assert request_filter(name) is not None and request_filter(name + "e") is None
