@@ -260,8 +260,13 @@ _REQUEST_KEYS = frozenset(("schema", "request_id", "problem", "candidates", "wan
 _RESULT_KEYS = frozenset(("schema", "request_id", "problem", "costs", "legs", "evaluator"))
 
 
+def _plain_head(d, keys: frozenset) -> bool:
+    """A plain JSON object with only ``keys`` and a string ``schema``."""
+    return type(d) is dict and d.keys() <= keys and type(d.get("schema")) is str
+
+
 def _plain_eval_request(d) -> bool:
-    if type(d) is not dict or not d.keys() <= _REQUEST_KEYS or type(d.get("schema")) is not str:
+    if not _plain_head(d, _REQUEST_KEYS):
         return False
     c = d.get("candidates")
     if type(c) is not dict or len(c) != 2 or type(c.get("float64_le")) is not str or not c["float64_le"]:
@@ -274,7 +279,7 @@ def _plain_eval_request(d) -> bool:
 
 
 def _plain_eval_result(d) -> bool:
-    if type(d) is not dict or not d.keys() <= _RESULT_KEYS or type(d.get("schema")) is not str:
+    if not _plain_head(d, _RESULT_KEYS):
         return False
     costs, who = d.get("costs"), d.get("evaluator", "")
     return (type(costs) is list and 1 <= len(costs) <= 100000 and d.get("legs") is None

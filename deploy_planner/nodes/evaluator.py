@@ -98,7 +98,8 @@ class EvaluatorNode(Node):
         self.requests = self.create_subscription(
             String, T.EVAL_REQUEST.name, self._on_request, qos(T.EVAL_REQUEST, INPUT_DEPTH),
             content_filter_options=request_filter(self.get_name()) if self.filter_requests else None)
-        if self.filter_requests and not self.requests.is_cft_enabled:
+        self.content_filter = self.requests.is_cft_enabled  # fixed when the subscription is made
+        if self.filter_requests and not self.content_filter:
             self.get_logger().warning("requests are not filtered by the middleware (unsupported, or "
                                       f"a node name over {FILTER_MAX_NAME} characters): every request "
                                       "reaches this node, which skips those addressed to others")
@@ -191,9 +192,13 @@ class EvaluatorNode(Node):
         return problem
 
     # -- requests ---------------------------------------------------------------------------
+    def _mine(self, request_id: str) -> bool:
+        """Whether this node answers ``request_id`` (addressed to it or to any evaluator)."""
+        return remote.request_assignee(request_id) in ("*", self.get_name())
+
     def _on_request(self, msg: String) -> None:
         m = _REQUEST_ID.search(msg.data[:4096])
-        if m is not None and remote.request_assignee(m.group(1)) not in ("*", self.get_name()):
+        if m is not None and not self._mine(m.group(1)):
             self.counters["skipped"] += 1
             return  # addressed to another evaluator: cheap skip without decoding the batch
         if self.ready.is_set():
@@ -245,7 +250,7 @@ class EvaluatorNode(Node):
         problem is not built yet is handed to the worker, which waits for its documents
         (and decodes it again: that path is rare)."""
         req = msg_adapters.decode_eval_request(text)
-        if remote.request_assignee(req.request_id) not in ("*", self.get_name()):
+        if not self._mine(req.request_id):
             return
         problem = self._problem(req.problem.run_id) if wait else self._built(req.problem.run_id)
         if problem is None and not wait:
@@ -273,7 +278,7 @@ class EvaluatorNode(Node):
                               message="ready" if ready else "warming up", hardware_id="")
         values = {"answered": self.n_answered, "busy_s": f"{self.busy_s:.3f}",
                   "warm_up_s": f"{self.warm_up_s:.3f}", "queued": self._jobs.qsize(),
-                  "content_filter": self.requests.is_cft_enabled, **self.counters}
+                  "content_filter": self.content_filter, **self.counters}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         arr = DiagnosticArray()
         arr.header.stamp = self.get_clock().now().to_msg()
