@@ -5,12 +5,13 @@ digest) and answers the eval_request batches addressed to it (request id
 ``...@<its node name>`` or ``...@*``) with eval_result@1 costs, computed by
 :func:`deploy_planner.nodes.remote.evaluate_rows` (the kernels of offline
 planning). The problem of a request is found from its run id
-(``<manifest id>.<manifest digest><constraints digest>.<n>``). A request whose
-run's problem is already built is answered in the subscription callback (no
-hand-off between threads on the round trip); one that must wait for its
-documents or for the problem to be built, and every request before the kernels
-are warm, goes to a worker thread, so the executor keeps taking the documents it
-waits for. Several evaluators share a run (the planner splits each batch,
+(``<manifest id>.<manifest digest><constraints digest>.<n>``). Requests are read
+by a thread of their own, outside the executor (:mod:`.direct`). A request whose
+run's problem is already built is answered in that thread (no hand-off between
+threads on the round trip); one that must wait for its documents or for the
+problem to be built, and every request before the kernels are warm, goes to a
+worker thread, so that the reader goes on while the executor takes the documents
+the worker waits for. Several evaluators share a run (the planner splits each batch,
 docs/operations.md). Give each instance a distinct node name
 (``--ros-args -r __node:=evaluator_2``).
 
@@ -40,6 +41,7 @@ from msg_adapters import topics as T
 from ..routing.problem import DeploymentProblem
 from . import remote
 from ..model import Constraints
+from .direct import DirectReader
 from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_error, qos, run, string,
                       warm_up_logged)
 
@@ -95,9 +97,11 @@ class EvaluatorNode(Node):
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
         self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
                                  qos(T.CONSTRAINTS, INPUT_DEPTH))
-        self.requests = self.create_subscription(
-            String, T.EVAL_REQUEST.name, self._on_request, qos(T.EVAL_REQUEST, INPUT_DEPTH),
+        self._requests = DirectReader(
+            self, String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST, INPUT_DEPTH), self._on_request,
+            "evaluator-requests",
             content_filter_options=request_filter(self.get_name()) if self.filter_requests else None)
+        self.requests = self._requests.subscription
         self.content_filter = self.requests.is_cft_enabled  # fixed when the subscription is made
         if self.filter_requests and not self.content_filter:
             self.get_logger().warning("requests are not filtered by the middleware (unsupported, or "
@@ -112,7 +116,7 @@ class EvaluatorNode(Node):
         self.ready = threading.Event()
         self.counters = collections.Counter()
         self.busy_s = 0.0
-        self._stats_lock = threading.Lock()  # busy_s, n_answered, rows: callback and worker
+        self._stats_lock = threading.Lock()  # busy_s, n_answered, rows: reader and worker
         self.warm_up_s = 0.0
         self.create_timer(1.0, self._diagnostics)
         self._worker = threading.Thread(target=self._work, name="evaluator-worker", daemon=True)
@@ -246,7 +250,7 @@ class EvaluatorNode(Node):
                 self.busy_s += time.perf_counter() - t0
 
     def _serve(self, text: str, wait: bool) -> None:
-        """Answer a request. Without ``wait`` (the executor's callback), a request whose
+        """Answer a request. Without ``wait`` (the request reader), a request whose
         problem is not built yet is handed to the worker, which waits for its documents
         (and decodes it again: that path is rare)."""
         req = msg_adapters.decode_eval_request(text)
@@ -289,6 +293,7 @@ class EvaluatorNode(Node):
             pass
 
     def close(self) -> None:
+        self._requests.close()
         self._jobs.put(None)
         self._worker.join(timeout=5.0)
 

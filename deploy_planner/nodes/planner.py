@@ -5,7 +5,8 @@ Inputs are validated by :mod:`msg_adapters` (a rejection is one error@1 on
 manifest becomes a *job*; a worker thread runs :func:`deploy_planner.planning.plan`
 on one job at a time, so the executor keeps serving callbacks. The optimiser's
 batches go through :class:`~deploy_planner.nodes.remote.RemoteProblem` to the
-evaluator nodes (/deploy/eval/request, /deploy/eval/result), or are evaluated
+evaluator nodes (/deploy/eval/request, /deploy/eval/result; results are read by
+a thread of their own, outside the executor: :mod:`.direct`), or are evaluated
 in-process when none answers. Progress goes to /deploy/status, the front to
 /deploy/plan (latched), a summary to /diagnostics.
 
@@ -35,6 +36,7 @@ from msg_adapters import topics as T
 from ..model import Constraints, ModelError
 from ..planning import optimiser_settings, plan
 from . import remote
+from .direct import DirectReader
 from ._common import (INPUT_DEPTH, declare, make_run_id, publish_error, qos, run, string,
                       warm_up_logged)
 
@@ -107,8 +109,8 @@ class PlannerNode(Node):
                                  qos(T.CONSTRAINTS, INPUT_DEPTH))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest,
                                  qos(T.MANIFEST, INPUT_DEPTH))
-        self.create_subscription(String, T.EVAL_RESULT.name, self._on_result,
-                                 qos(T.EVAL_RESULT, INPUT_DEPTH))
+        self._results = DirectReader(self, String, T.EVAL_RESULT.name, qos(T.EVAL_RESULT, INPUT_DEPTH),
+                                     self._on_result, "planner-results")
         self.create_timer(1.0, self._diagnostics)
 
         self._lock = threading.Lock()
@@ -347,6 +349,7 @@ class PlannerNode(Node):
             self._wake.notify_all()
         self.dispatcher.cancel()
         self._worker.join(timeout=5.0)
+        self._results.close()
 
 
 def main(args=None) -> int:

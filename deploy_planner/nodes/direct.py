@@ -1,0 +1,106 @@
+"""Subscriptions read by a thread of their own, outside the node's executor.
+
+rclpy's Python executors rebuild their wait set from every entity of the node at each
+wake-up (parameter services, timers, subscriptions, guard conditions) and hand the
+message to a callback; on the 2-core VM of docs/operations.md that costs 0.3-0.5 ms per
+message on each side of an evaluation round trip. The evaluation topics are on the
+critical path of every batch, so their readers wait on a one-subscription rcl wait set in
+a dedicated thread instead (the same calls ``rclpy.wait_for_message`` makes) and call
+the handler there.
+
+The subscription still belongs to the node (the graph shows the node as its reader, so
+discovery by node name works as before); it is in a callback group that executors never
+schedule, so no executor takes its messages.
+"""
+from __future__ import annotations
+
+import threading
+from typing import Callable
+
+from rclpy.callback_groups import CallbackGroup
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+
+#: Longest single wait [s]: the thread re-checks that it should run at least this often,
+#: in case the context is shut down without :meth:`DirectReader.close`.
+MAX_WAIT_S = 1.0
+
+
+class NeverScheduled(CallbackGroup):
+    """A callback group whose entities no executor waits on or runs."""
+
+    def can_execute(self, entity) -> bool:
+        return False
+
+    def beginning_execution(self, entity) -> bool:
+        return False
+
+    def ending_execution(self, entity) -> None:
+        pass
+
+
+class DirectReader:
+    """Messages of ``topic`` passed to ``handler(msg)`` by a thread named ``name``, in order
+    of arrival, without the node's executor.
+
+    ``handler`` runs in that thread; an exception it raises is logged on the node and the
+    thread keeps reading. :meth:`close` stops the thread; call it before the node is
+    destroyed (the nodes' ``close()``, which ``spin_and_close`` calls first).
+    ``subscription`` is the rclpy Subscription (``is_cft_enabled`` etc.).
+    """
+
+    def __init__(self, node, msg_type, topic: str, qos_profile, handler: Callable[[object], None],
+                 name: str, content_filter_options=None):
+        self._node, self._handler = node, handler
+        group = NeverScheduled()
+        self.subscription = node.create_subscription(
+            msg_type, topic, handler, qos_profile, callback_group=group,
+            content_filter_options=content_filter_options)
+        self._stop_guard = node.create_guard_condition(lambda: None, callback_group=group)
+        self._stopping = threading.Event()
+        self._wait_set = _rclpy.WaitSet(1, 1, 0, 0, 0, 0, node.context.handle)
+        self.taken = 0
+        self._thread = threading.Thread(target=self._read, name=name, daemon=True)
+        self._thread.start()
+
+    def _read(self) -> None:
+        sub, ws = self.subscription, self._wait_set
+        timeout_ns = int(MAX_WAIT_S * 1e9)
+        while not self._stopping.is_set() and self._node.context.ok():
+            try:
+                ws.clear_entities()
+                ws.add_subscription(sub.handle)
+                ws.add_guard_condition(self._stop_guard.handle)
+                ws.wait(timeout_ns)
+                if self._stopping.is_set():
+                    return
+                while True:
+                    with sub.handle:
+                        got = sub.handle.take_message(sub.msg_type, sub.raw)
+                    if got is None:
+                        break
+                    self.taken += 1
+                    self._call(got[0])
+            except Exception as exc:  # noqa: BLE001 - the context went away under the wait
+                if self._stopping.is_set() or not self._node.context.ok():
+                    return
+                self._node.get_logger().error(f"{self._thread.name}: reading failed: {exc!r}")
+                self._stopping.wait(0.1)
+
+    def _call(self, msg) -> None:
+        try:
+            self._handler(msg)
+        except Exception as exc:  # noqa: BLE001 - one bad message must not stop the reader
+            self._node.get_logger().error(f"{self._thread.name}: handling a message failed: {exc!r}")
+
+    def close(self, timeout_s: float = 5.0) -> None:
+        """Stop the thread (waits for a handler call in progress, up to ``timeout_s``)."""
+        self._stopping.set()
+        try:
+            self._stop_guard.trigger()
+        except Exception:  # noqa: BLE001 - already destroyed with the node
+            pass
+        if self._thread is not threading.current_thread():
+            self._thread.join(timeout_s)
+
+
+__all__ = ["DirectReader", "NeverScheduled", "MAX_WAIT_S"]
