@@ -29,8 +29,10 @@ node set is reported too).
 
 Before the node sets, the transport floor: the round trip of one batch's messages
 (a 20-candidate request, a 1 kB answer) between two rclpy processes with nothing
-encoded, decoded or evaluated (``bench/echo_node.py``). Times the number of batches,
-it bounds the one-evaluator ratio from below on this machine whatever the node code does.
+encoded, decoded or evaluated (``bench/echo_node.py``), read as the nodes read the
+evaluation topics (deploy_planner.nodes.direct) and, for comparison, through executor
+callbacks. Times the number of batches, the first bounds the one-evaluator ratio from
+below on this machine whatever the node code does.
 """
 from __future__ import annotations
 
@@ -270,30 +272,38 @@ def _request_text(rows: int = 20) -> str:
     return msg_adapters.encode(req)
 
 
-def transport_floor(domain_id: int, logdir: str) -> dict:
+def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict:
     """Round trip of one batch's messages through rclpy and Fast DDS alone: a request the size of
     a 20-candidate eval_request (as the planner writes it: 9.6 kB at version 1, 10.7 kB at 2) to an
-    echo process (bench/echo_node.py) and a 1 kB answer,
-    published from a worker thread and awaited on an event set by the executor's callback, as the
-    planner does; nothing is encoded, decoded or evaluated. Returns median, p10, p90 [ms]."""
+    echo process (bench/echo_node.py) and a 1 kB answer, published from a worker thread and
+    awaited on an event set by the thread of a DirectReader on both sides, as the planner and
+    the evaluator do (``executor``: by subscription callbacks of the nodes' executors, as the
+    nodes did before deploy_planner.nodes.direct); nothing is encoded, decoded or evaluated.
+    Returns median, p10, p90 [ms]."""
     import threading
 
     from std_msgs.msg import String
 
     from deploy_planner.nodes._common import qos
+    from deploy_planner.nodes.direct import DirectReader
     from msg_adapters import topics as T
 
     sys.path.insert(0, HERE)
     import echo_node
 
     text = _request_text()
-    proc = _start_child([sys.executable, os.path.join(HERE, "echo_node.py")], domain_id,
-                        os.path.join(logdir, "echo.log"))
+    argv = [sys.executable, os.path.join(HERE, "echo_node.py")] + (["--executor"] if executor else [])
+    proc = _start_child(argv, domain_id, os.path.join(logdir, "echo.log"))
     ctx, node, ex = _probe(domain_id, "bench_ping")
+    reader = None
     try:
         got = threading.Event()
         pub = node.create_publisher(String, echo_node.PING, qos(T.EVAL_REQUEST))
-        node.create_subscription(String, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
+        if executor:
+            node.create_subscription(String, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
+        else:
+            reader = DirectReader(node, String, echo_node.PONG, qos(T.EVAL_RESULT, 1000),
+                                  lambda m: got.set(), "bench-pong")
         spinner = threading.Thread(target=ex.spin, daemon=True)
         spinner.start()
         deadline = time.monotonic() + 60.0
@@ -321,6 +331,8 @@ def transport_floor(domain_id: int, logdir: str) -> dict:
                 "request_chars": len(text)}
     finally:
         try:
+            if reader is not None:
+                reader.close()
             _close_probe(ctx, node, ex)
         finally:
             _stop_children([proc])
@@ -340,9 +352,13 @@ def run(domain_id=None) -> dict:
     warm_up()
     logdir = tempfile.mkdtemp(prefix="bench_nodes_")
     floor = transport_floor(domain_id, logdir)
+    via_executor = transport_floor(domain_id, logdir, executor=True)
     print(f"transport floor (rclpy + Fast DDS, no planning code): {floor['request_chars']}-character "
           f"request and 1 kB answer between two processes, round trip {floor['median_ms']:.2f} ms "
-          f"median (p10 {floor['p10_ms']:.2f}, p90 {floor['p90_ms']:.2f}) of {PING_SAMPLES}", flush=True)
+          f"median (p10 {floor['p10_ms']:.2f}, p90 {floor['p90_ms']:.2f}) of {PING_SAMPLES} with the "
+          f"nodes' direct readers; {via_executor['median_ms']:.2f} ms (p10 {via_executor['p10_ms']:.2f}, "
+          f"p90 {via_executor['p90_ms']:.2f}) through executor callbacks, "
+          f"{via_executor['median_ms'] / floor['median_ms']:.2f}x", flush=True)
     # (evaluators, threads per evaluator, constraints' workers), one node set each, on its own domain
     specs = {("1e", "cores"): (1, cores, None), ("1e", "1"): (1, 1, 1), ("2e", "1"): (2, 1, 1)}
     local = {(fid, w): [] for fid in FIDELITIES for w in (None, 1)}
@@ -365,7 +381,7 @@ def run(domain_id=None) -> dict:
     finally:
         for ns in sets.values():
             ns.close()
-    results = {"local": local, "nodes": nodes, "floor": floor}
+    results = {"local": local, "nodes": nodes, "floor": floor, "floor_via_executor": via_executor}
     for fid in FIDELITIES:
         print(f"\n[{fid}]{'  (evaluation dominates)' if fid == 'shape_based' else '  (plumbing dominates)'}")
         rows = [("in-process, threads=cores", local[(fid, None)], None),

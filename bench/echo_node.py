@@ -1,9 +1,11 @@
 """Echo node of bench/bench_nodes.py's transport-floor measurement (no planning code).
 
 Answers every String on ``/bench/ping`` with its first ``ANSWER_CHARS`` characters on
-``/bench/pong``, from the subscription callback, with the QoS of the evaluation topics. Run
-as ``python bench/echo_node.py`` with the benchmark's ROS_DOMAIN_ID; stopped by SIGINT
-(the package's node ``main()``, deploy_planner.nodes._common.run).
+``/bench/pong``, with the QoS of the evaluation topics, from the thread of a
+:class:`~deploy_planner.nodes.direct.DirectReader` as the evaluator node does (``--executor``:
+from a subscription callback of the node's executor instead). Run as
+``python bench/echo_node.py [--executor]`` with the benchmark's ROS_DOMAIN_ID; stopped by
+SIGINT (the package's node ``main()``, deploy_planner.nodes._common.run).
 """
 from __future__ import annotations
 
@@ -17,25 +19,40 @@ PONG = "/bench/pong"
 ANSWER_CHARS = 1000  # about an eval_result@1 of 20 cost pairs
 
 
-def echo_node():
+def echo_node(executor: bool = False):
     """The echo node (rclpy must be initialised)."""
     from rclpy.node import Node
     from std_msgs.msg import String
 
     from deploy_planner.nodes._common import INPUT_DEPTH, qos, string
+    from deploy_planner.nodes.direct import DirectReader
     from msg_adapters import topics as T
 
-    node = Node("bench_echo")
-    pub = node.create_publisher(String, PONG, qos(T.EVAL_RESULT))
-    node.create_subscription(String, PING, lambda msg: pub.publish(string(msg.data[:ANSWER_CHARS])),
-                             qos(T.EVAL_REQUEST, INPUT_DEPTH))
-    return node
+    class EchoNode(Node):
+        def __init__(self):
+            super().__init__("bench_echo")
+            pub = self.create_publisher(String, PONG, qos(T.EVAL_RESULT))
+            self.reader = None
+
+            def answer(msg):
+                pub.publish(string(msg.data[:ANSWER_CHARS]))
+            if executor:
+                self.create_subscription(String, PING, answer, qos(T.EVAL_REQUEST, INPUT_DEPTH))
+            else:
+                self.reader = DirectReader(self, String, PING, qos(T.EVAL_REQUEST, INPUT_DEPTH), answer,
+                                           "echo-reader")
+
+        def close(self):
+            if self.reader is not None:
+                self.reader.close()
+    return EchoNode()
 
 
 def main() -> int:
     from deploy_planner.nodes._common import run
 
-    return run(echo_node)
+    executor = "--executor" in sys.argv[1:]
+    return run(lambda: echo_node(executor), args=[a for a in sys.argv if a != "--executor"])
 
 
 if __name__ == "__main__":
