@@ -67,10 +67,13 @@ class DirectReader:
         timeout_ns = int(MAX_WAIT_S * 1e9)
         while not self._stopping.is_set() and self._node.context.ok():
             try:
-                ws.clear_entities()
-                ws.add_subscription(sub.handle)
-                ws.add_guard_condition(self._stop_guard.handle)
-                ws.wait(timeout_ns)
+                # held in use while waited on (as rclpy's executors do): a destroy meanwhile is
+                # deferred until the wait returns, not done under it
+                with sub.handle, self._stop_guard.handle:
+                    ws.clear_entities()
+                    ws.add_subscription(sub.handle)
+                    ws.add_guard_condition(self._stop_guard.handle)
+                    ws.wait(timeout_ns)
                 if self._stopping.is_set():
                     return
                 while True:
@@ -80,8 +83,9 @@ class DirectReader:
                         break
                     self.taken += 1
                     self._call(got[0])
-            except Exception as exc:  # noqa: BLE001 - the context went away under the wait
-                if self._stopping.is_set() or not self._node.context.ok():
+            except Exception as exc:  # noqa: BLE001 - the context or the node went away under the wait
+                if (self._stopping.is_set() or not self._node.context.ok()
+                        or sub not in self._node.subscriptions):  # destroyed without close()
                     return
                 self._node.get_logger().error(f"{self._thread.name}: reading failed: {exc!r}")
                 self._stopping.wait(0.1)

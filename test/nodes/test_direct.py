@@ -99,3 +99,16 @@ def test_close_stops_the_thread_and_later_messages_are_not_handled(ros, monkeypa
     pub.publish(string("after"))
     time.sleep(0.3)
     assert got == ["before"]
+
+
+@pytest.mark.timeout(60)
+def test_destroying_the_node_without_close_ends_the_thread(ros):
+    node, ex = ros
+    other = rclpy.create_node("direct_reader_destroyed", context=node.context)
+    errors = []
+    reader = DirectReader(other, String, TOPIC, 100, lambda m: None, "test-reader")
+    other.get_logger().error = lambda text, **kw: errors.append(text)  # no error per retry
+    other.destroy_node()
+    reader._thread.join(10.0)
+    assert not reader._thread.is_alive()
+    assert errors == []
