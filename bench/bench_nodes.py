@@ -293,7 +293,8 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
 
     text = _request_text()
     argv = [sys.executable, os.path.join(HERE, "echo_node.py")] + (["--executor"] if executor else [])
-    proc = _start_child(argv, domain_id, os.path.join(logdir, "echo.log"))
+    log = os.path.join(logdir, "echo_executor.log" if executor else "echo.log")
+    proc = _start_child(argv, domain_id, log)
     ctx, node, ex = _probe(domain_id, "bench_ping")
     reader = None
     try:

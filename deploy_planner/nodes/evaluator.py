@@ -121,6 +121,7 @@ class EvaluatorNode(Node):
         self.create_timer(1.0, self._diagnostics)
         self._worker = threading.Thread(target=self._work, name="evaluator-worker", daemon=True)
         self._worker.start()
+        self._requests.start()  # last: its handler uses the state built above
 
     # -- documents --------------------------------------------------------------------------
     def _store(self, table, text: str) -> None:

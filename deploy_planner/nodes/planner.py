@@ -131,6 +131,7 @@ class PlannerNode(Node):
         self.counters = collections.Counter()
         self._worker = threading.Thread(target=self._work, name="planner-worker", daemon=True)
         self._worker.start()
+        self._results.start()  # last: its handler uses the state built above
 
     # -- inputs ---------------------------------------------------------------------------
     def _decode_input(self, decode, msg: String, topic: str):

@@ -44,7 +44,7 @@ def test_messages_reach_the_handler_in_order_in_the_reader_thread(ros):
     def handler(msg):
         got.append(msg.data)
         threads.add(threading.current_thread().name)
-    reader = DirectReader(node, String, TOPIC, 100, handler, "test-reader")
+    reader = DirectReader(node, String, TOPIC, 100, handler, "test-reader").start()
     try:
         pub = node.create_publisher(String, TOPIC, 100)
         _until(lambda: pub.get_subscription_count() >= 1, 20, ex, "the reader's subscription matched")
@@ -64,13 +64,14 @@ def test_messages_reach_the_handler_in_order_in_the_reader_thread(ros):
 @pytest.mark.timeout(60)
 def test_a_failing_handler_is_logged_and_reading_goes_on(ros):
     node, ex = ros
-    got = []
+    got, errors = [], []
+    node.get_logger().error = lambda text, **kw: errors.append(text)
 
     def handler(msg):
         if msg.data == "bad":
             raise ValueError("bad message")
         got.append(msg.data)
-    reader = DirectReader(node, String, TOPIC, 100, handler, "test-reader")
+    reader = DirectReader(node, String, TOPIC, 100, handler, "test-reader").start()
     try:
         pub = node.create_publisher(String, TOPIC, 100)
         _until(lambda: pub.get_subscription_count() >= 1, 20, ex, "the reader's subscription matched")
@@ -78,6 +79,7 @@ def test_a_failing_handler_is_logged_and_reading_goes_on(ros):
             pub.publish(string(text))
         _until(lambda: len(got) >= 2, 20, ex, "the messages after the bad one")
         assert got == ["a", "b"] and reader.taken == 3
+        assert len(errors) == 1 and "bad message" in errors[0]
     finally:
         reader.close()
 
@@ -87,14 +89,12 @@ def test_close_stops_the_thread_and_later_messages_are_not_handled(ros, monkeypa
     node, ex = ros
     got = []
     monkeypatch.setattr(direct, "MAX_WAIT_S", 60.0)  # a close left to the wait's timeout would hang
-    reader = DirectReader(node, String, TOPIC, 100, lambda m: got.append(m.data), "test-reader")
+    reader = DirectReader(node, String, TOPIC, 100, lambda m: got.append(m.data), "test-reader").start()
     pub = node.create_publisher(String, TOPIC, 100)
     _until(lambda: pub.get_subscription_count() >= 1, 20, ex, "the reader's subscription matched")
     pub.publish(string("before"))
     _until(lambda: got == ["before"], 20, ex, "the first message")
-    t0 = time.monotonic()
-    reader.close()
-    assert time.monotonic() - t0 < 30.0  # woken by its guard condition, not by the 60 s timeout
+    reader.close()  # joins for 5 s at most: the guard condition wakes the wait, not its 60 s timeout
     assert not reader._thread.is_alive()
     pub.publish(string("after"))
     time.sleep(0.3)
@@ -106,9 +106,37 @@ def test_destroying_the_node_without_close_ends_the_thread(ros):
     node, ex = ros
     other = rclpy.create_node("direct_reader_destroyed", context=node.context)
     errors = []
-    reader = DirectReader(other, String, TOPIC, 100, lambda m: None, "test-reader")
+    got = []
+    reader = DirectReader(other, String, TOPIC, 100, got.append, "test-reader").start()
     other.get_logger().error = lambda text, **kw: errors.append(text)  # no error per retry
+    pub = node.create_publisher(String, TOPIC, 100)
+    _until(lambda: pub.get_subscription_count() >= 1, 20, ex, "the reader's subscription matched")
+    pub.publish(string("one"))
+    _until(lambda: got, 20, ex, "the message")
+    time.sleep(0.2)  # the thread is back in its wait: the node is destroyed under it
     other.destroy_node()
     reader._thread.join(10.0)
     assert not reader._thread.is_alive()
     assert errors == []
+
+
+@pytest.mark.timeout(60)
+def test_close_leaves_the_backlog_queued(ros):
+    node, ex = ros
+    got, first = [], threading.Event()
+
+    def slow(msg):
+        got.append(msg.data)
+        first.set()
+        time.sleep(0.05)
+    reader = DirectReader(node, String, TOPIC, 1000, slow, "test-reader")
+    pub = node.create_publisher(String, TOPIC, 1000)
+    _until(lambda: pub.get_subscription_count() >= 1, 20, ex, "the reader's subscription matched")
+    for k in range(200):  # queued before the thread starts: 10 s of handler time
+        pub.publish(string(f"m{k}"))
+    time.sleep(0.5)
+    reader.start()
+    assert first.wait(10.0)
+    reader.close()
+    assert not reader._thread.is_alive()  # after the handler call in progress, not the backlog
+    assert 1 <= len(got) < 100

@@ -51,7 +51,7 @@ def test_requests_reach_the_addressed_evaluator_only(nodes, probe):
                           ["evaluator_1", "evaluator_2", "*", "evaluatorX1", "e"]):
         probe.publish(T.EVAL_REQUEST, text)
     probe.spin_until(lambda: len(probe.got[T.EVAL_RESULT.name]) >= 2, 30, "two answers")
-    # the diagnostics (1 s timer) may come between two requests' callbacks: wait for both counts
+    # the diagnostics (1 s timer) may come between two requests' handling: wait for both counts
     probe.spin_until(lambda: diag.get(key, {}).get("answered") == "2"
                      and diag[key].get("skipped") == "2", 10, "the counters")
     probe.spin_for(1.5)  # one more diagnostics period: nothing else answered or skipped
