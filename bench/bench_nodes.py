@@ -32,7 +32,10 @@ Before the node sets, the transport floor: the round trip of one batch's message
 encoded, decoded or evaluated (``bench/echo_node.py``), read as the nodes read the
 evaluation topics (deploy_planner.nodes.direct) and, for comparison, through executor
 callbacks. Times the number of batches, the first bounds the one-evaluator ratio from
-below on this machine whatever the node code does.
+below on this machine whatever the node code does. Then the compute ceiling: one process
+evaluating a fixed batch 31 times against two processes evaluating its halves at once
+(``bench/halves.py``, no ROS), the two-evaluator speed-up this machine allows before any
+plumbing or planner work.
 """
 from __future__ import annotations
 
@@ -252,20 +255,14 @@ PING_SAMPLES = 200
 
 def _request_text(rows: int = 20) -> str:
     """An eval_request (the version the planner writes) of ``rows`` candidates of the scenario
-    (one generation's batch)."""
-    import numpy as np
-
+    (one generation's batch: :func:`halves.batch`)."""
     import msg_adapters
-    from deploy_planner.nodes import remote
-    from deploy_planner.routing.problem import DeploymentProblem
     from msg_adapters.messages import EvalRequest, ProblemRef
 
-    problem = DeploymentProblem.from_manifest(*_inputs("shape_based", 1, "floor"))
-    rng = np.random.default_rng(0)
-    n, k = problem.n_satellites, problem.model.k
-    lo, hi = np.tile(problem.leg_lower, n), np.tile(problem.leg_upper, n)
-    packed = remote.pack_rows(problem.initial_state(), np.array([rng.permutation(n) for _ in range(rows)]),
-                              lo + (hi - lo) * rng.random((rows, n * k)))
+    sys.path.insert(0, HERE)
+    import halves
+
+    _, packed = halves.batch(rows)
     run_id = "bench_floor.0123456789abcdef.1-s0"
     req = EvalRequest(request_id=f"{run_id}/0.0@evaluator_1", problem=ProblemRef(run_id, "bench_floor"),
                       candidates=tuple(tuple(r) for r in packed.tolist()))
@@ -339,6 +336,36 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
             _stop_children([proc])
 
 
+def compute_ceiling(rounds: int = 3, repeats: int = 31) -> dict:
+    """What two evaluators could gain over one on this machine if plumbing and the planner's
+    own work cost nothing: one process evaluating a fixed 20-candidate batch of the scenario
+    ``repeats`` times (one thread) against two processes evaluating its two halves at the
+    same time (bench/halves.py, no ROS). Best of ``rounds`` each; seconds and their ratio."""
+    def timed(parts) -> float:
+        procs = [subprocess.Popen([sys.executable, os.path.join(HERE, "halves.py"), str(a), str(b),
+                                   str(repeats)], cwd=ROOT, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                  text=True) for a, b in parts]
+        try:
+            for p in procs:
+                if p.stdout.readline().strip() != "ready":
+                    raise RuntimeError("bench/halves.py did not start")
+            for p in procs:  # both start together
+                p.stdin.write("go\n")
+                p.stdin.flush()
+            return max(float(p.stdout.readline()) for p in procs)
+        finally:
+            for p in procs:
+                try:
+                    p.wait(timeout=60)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+    one, two = [], []
+    for _ in range(rounds):
+        one.append(timed([(0, 20)]))
+        two.append(timed([(0, 10), (10, 20)]))
+    return {"one_s": min(one), "two_s": min(two), "ratio": min(one) / min(two)}
+
+
 def run(domain_id=None) -> dict:
     import tempfile
 
@@ -360,6 +387,10 @@ def run(domain_id=None) -> dict:
           f"nodes' direct readers; {via_executor['median_ms']:.2f} ms (p10 {via_executor['p10_ms']:.2f}, "
           f"p90 {via_executor['p90_ms']:.2f}) through executor callbacks, "
           f"{via_executor['median_ms'] / floor['median_ms']:.2f}x", flush=True)
+    ceiling = compute_ceiling()
+    print(f"compute ceiling (no ROS): one process evaluating 31 x 20 candidates {ceiling['one_s']:.3f} s, "
+          f"two processes 31 x 10 each at the same time {ceiling['two_s']:.3f} s: {ceiling['ratio']:.2f}x, "
+          f"the most two evaluators could gain over one here with free plumbing and planner", flush=True)
     # (evaluators, threads per evaluator, constraints' workers), one node set each, on its own domain
     specs = {("1e", "cores"): (1, cores, None), ("1e", "1"): (1, 1, 1), ("2e", "1"): (2, 1, 1)}
     local = {(fid, w): [] for fid in FIDELITIES for w in (None, 1)}
@@ -382,7 +413,8 @@ def run(domain_id=None) -> dict:
     finally:
         for ns in sets.values():
             ns.close()
-    results = {"local": local, "nodes": nodes, "floor": floor, "floor_via_executor": via_executor}
+    results = {"local": local, "nodes": nodes, "floor": floor, "floor_via_executor": via_executor,
+               "ceiling": ceiling}
     for fid in FIDELITIES:
         print(f"\n[{fid}]{'  (evaluation dominates)' if fid == 'shape_based' else '  (plumbing dominates)'}")
         rows = [("in-process, threads=cores", local[(fid, None)], None),
@@ -407,9 +439,11 @@ def run(domain_id=None) -> dict:
         two = t["1 evaluator, threads=1"] / t["2 evaluators, threads=1 each"]
         print(f"  1 evaluator / in-process: {one_c:.3f} (threads=cores), {one_1:.3f} (threads=1); "
               f"goal <= {GOAL_ONE:.2f}: {'met' if max(one_c, one_1) <= GOAL_ONE else 'NOT met'}")
+        ceiling_note = f"; compute ceiling {ceiling['ratio']:.2f}x (evaluation only)"
         print(f"  1 evaluator / 2 evaluators (threads=1): {two:.2f}x; goal >= {GOAL_TWO:.1f}x on two "
               f"cores: {'met' if two >= GOAL_TWO else 'NOT met'}"
-              f"{'' if cores >= 2 else ' (this machine has fewer than 2 cores)'}")
+              f"{'' if cores >= 2 else ' (this machine has fewer than 2 cores)'}"
+              f"{ceiling_note if fid == 'shape_based' else ''}")
         # what the floor alone allows: each batch's round trip added to the in-process time
         runs_1 = nodes[("1e", "1")][fid]
         n_b = min(runs_1, key=lambda r: r["wall"])["batches"]
