@@ -301,7 +301,7 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
             node.create_subscription(String, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
         else:
             reader = DirectReader(node, String, echo_node.PONG, qos(T.EVAL_RESULT, 1000),
-                                  lambda m: got.set(), "bench-pong")
+                                  lambda m: got.set(), "bench-pong").start()
         spinner = threading.Thread(target=ex.spin, daemon=True)
         spinner.start()
         deadline = time.monotonic() + 60.0
@@ -340,7 +340,9 @@ def compute_ceiling(rounds: int = 3, repeats: int = 31) -> dict:
     """What two evaluators could gain over one on this machine if plumbing and the planner's
     own work cost nothing: one process evaluating a fixed 20-candidate batch of the scenario
     ``repeats`` times (one thread) against two processes evaluating its two halves at the
-    same time (bench/halves.py, no ROS). Best of ``rounds`` each; seconds and their ratio."""
+    same time (bench/halves.py, no ROS). Best of ``rounds`` each; seconds and their ratio, and
+    the two causes of a ratio under 2: the slower half run alone (the split: each call has a
+    fixed cost) and how much slower the halves run together than alone (contention)."""
     def timed(parts) -> float:
         procs = [subprocess.Popen([sys.executable, os.path.join(HERE, "halves.py"), str(a), str(b),
                                    str(repeats)], cwd=ROOT, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
@@ -359,11 +361,13 @@ def compute_ceiling(rounds: int = 3, repeats: int = 31) -> dict:
                     p.wait(timeout=60)
                 except subprocess.TimeoutExpired:
                     p.kill()
-    one, two = [], []
+    one, two, alone = [], [], []
     for _ in range(rounds):
         one.append(timed([(0, 20)]))
         two.append(timed([(0, 10), (10, 20)]))
-    return {"one_s": min(one), "two_s": min(two), "ratio": min(one) / min(two)}
+        alone.append(max(timed([(0, 10)]), timed([(10, 20)])))
+    return {"one_s": min(one), "two_s": min(two), "ratio": min(one) / min(two), "halves_alone_s": min(alone),
+            "split_ratio": min(one) / min(alone), "contention": min(two) / min(alone) - 1.0}
 
 
 def run(domain_id=None) -> dict:
@@ -390,7 +394,9 @@ def run(domain_id=None) -> dict:
     ceiling = compute_ceiling()
     print(f"compute ceiling (no ROS): one process evaluating 31 x 20 candidates {ceiling['one_s']:.3f} s, "
           f"two processes 31 x 10 each at the same time {ceiling['two_s']:.3f} s: {ceiling['ratio']:.2f}x, "
-          f"the most two evaluators could gain over one here with free plumbing and planner", flush=True)
+          f"the most two evaluators could gain over one here with free plumbing and planner (the halves "
+          f"alone {ceiling['halves_alone_s']:.3f} s: {ceiling['split_ratio']:.2f}x from the split; "
+          f"{100 * ceiling['contention']:.0f} % slower together)", flush=True)
     # (evaluators, threads per evaluator, constraints' workers), one node set each, on its own domain
     specs = {("1e", "cores"): (1, cores, None), ("1e", "1"): (1, 1, 1), ("2e", "1"): (2, 1, 1)}
     local = {(fid, w): [] for fid in FIDELITIES for w in (None, 1)}

@@ -40,7 +40,7 @@ def echo_node(executor: bool = False):
                 self.create_subscription(String, PING, answer, qos(T.EVAL_REQUEST, INPUT_DEPTH))
             else:
                 self.reader = DirectReader(self, String, PING, qos(T.EVAL_REQUEST, INPUT_DEPTH), answer,
-                                           "echo-reader")
+                                           "echo-reader").start()
 
         def close(self):
             if self.reader is not None:
