@@ -111,18 +111,19 @@ def number_matrix(path: str, rows, width=None):
     return tuple(out)
 
 
+def _request(d: Dict[str, Any], candidates) -> EvalRequest:
+    return EvalRequest(request_id=d["request_id"], problem=ProblemRef(**d["problem"]),
+                       candidates=candidates, want_legs=d.get("want_legs", False))
+
+
 def build_request(d: Dict[str, Any]) -> EvalRequest:
     """An eval_request@2 tree (schema-checked) as a request."""
-    return EvalRequest(request_id=d["request_id"], problem=ProblemRef(**d["problem"]),
-                       candidates=float64_matrix("$.candidates", d["candidates"]),
-                       want_legs=d.get("want_legs", False))
+    return _request(d, float64_matrix("$.candidates", d["candidates"]))
 
 
 def build_request_v1(d: Dict[str, Any]) -> EvalRequest:
     """An eval_request@1 tree (schema-checked) as a request."""
-    return EvalRequest(request_id=d["request_id"], problem=ProblemRef(**d["problem"]),
-                       candidates=number_matrix("$.candidates", d["candidates"]),
-                       want_legs=d.get("want_legs", False))
+    return _request(d, number_matrix("$.candidates", d["candidates"]))
 
 
 def encode_result(r: EvalResult) -> Dict[str, Any]:

@@ -19,6 +19,7 @@ from deploy_planner.astro.bodies import BODIES
 from deploy_planner.model import PROPULSION_KINDS
 
 from .errors import DecodeError, format_path
+from .evaluation import MAX_WIDTH
 
 #: Longest raw text kept in an error@1 report.
 RAW_LIMIT = 1024
@@ -94,38 +95,41 @@ CONSTRAINTS = _obj({
     "optimiser": {"type": "object"},
 }, required=("schema",))
 
-EVAL_REQUEST_1 = _obj({
-    **_HEADER,
-    "request_id": ID,
-    "problem": PROBLEM,
-    # rows checked by hand (evaluation.number_matrix): jsonschema costs ~20 us per number
-    "candidates": {"type": "array", "minItems": 1, "maxItems": 100000},
-    "want_legs": {"type": "boolean"},
-}, required=("schema", "request_id", "problem", "candidates"))
+#: Most rows of a candidate matrix, a result's costs or legs; most values per candidate row.
+MAX_ROWS = 100000
+MAX_COLS = MAX_WIDTH
+
+
+def _eval_request(candidates: Dict[str, Any]) -> Dict[str, Any]:
+    return _obj({
+        **_HEADER,
+        "request_id": ID,
+        "problem": PROBLEM,
+        "candidates": candidates,
+        "want_legs": {"type": "boolean"},
+    }, required=("schema", "request_id", "problem", "candidates"))
+
+
+# rows checked by hand (evaluation.number_matrix): jsonschema costs ~20 us per number
+EVAL_REQUEST_1 = _eval_request({"type": "array", "minItems": 1, "maxItems": MAX_ROWS})
 
 #: eval_request@2: the candidate matrix as little-endian float64 bytes in base64 (the bytes'
 #: length and values are checked by hand, evaluation.float64_matrix).
 MATRIX = _obj({
-    "shape": {"type": "array", "prefixItems": [{"type": "integer", "minimum": 1, "maximum": 100000},
-                                               {"type": "integer", "minimum": 1, "maximum": 1000}],
+    "shape": {"type": "array", "prefixItems": [{"type": "integer", "minimum": 1, "maximum": MAX_ROWS},
+                                               {"type": "integer", "minimum": 1, "maximum": MAX_COLS}],
               "minItems": 2, "maxItems": 2},
     "float64_le": {"type": "string", "minLength": 1},
 }, required=("shape", "float64_le"))
 
-EVAL_REQUEST = _obj({
-    **_HEADER,
-    "request_id": ID,
-    "problem": PROBLEM,
-    "candidates": MATRIX,
-    "want_legs": {"type": "boolean"},
-}, required=("schema", "request_id", "problem", "candidates"))
+EVAL_REQUEST = _eval_request(MATRIX)
 
 EVAL_RESULT = _obj({
     **_HEADER,
     "request_id": ID,
     "problem": PROBLEM,
-    "costs": {"type": "array", "minItems": 1, "maxItems": 100000},  # rows checked by hand
-    "legs": _nullable({"type": "array", "maxItems": 100000,
+    "costs": {"type": "array", "minItems": 1, "maxItems": MAX_ROWS},  # rows checked by hand
+    "legs": _nullable({"type": "array", "maxItems": MAX_ROWS,
                        "items": {"type": "array", "maxItems": 1001, "items": LEG}}),
     "evaluator": {"type": "string", "maxLength": 128},
 }, required=("schema", "request_id", "problem", "costs"))
@@ -274,7 +278,7 @@ def _plain_eval_request(d) -> bool:
     shape = c.get("shape")
     if type(shape) is not list or len(shape) != 2 or type(shape[0]) is not int or type(shape[1]) is not int:
         return False
-    return (1 <= shape[0] <= 100000 and 1 <= shape[1] <= 1000 and _plain_id(d.get("request_id"))
+    return (1 <= shape[0] <= MAX_ROWS and 1 <= shape[1] <= MAX_COLS and _plain_id(d.get("request_id"))
             and _plain_problem(d.get("problem")) and type(d.get("want_legs", False)) is bool)
 
 
@@ -282,7 +286,7 @@ def _plain_eval_result(d) -> bool:
     if not _plain_head(d, _RESULT_KEYS):
         return False
     costs, who = d.get("costs"), d.get("evaluator", "")
-    return (type(costs) is list and 1 <= len(costs) <= 100000 and d.get("legs") is None
+    return (type(costs) is list and 1 <= len(costs) <= MAX_ROWS and d.get("legs") is None
             and type(who) is str and len(who) <= 128 and _plain_id(d.get("request_id"))
             and _plain_problem(d.get("problem")))
 

@@ -2,8 +2,8 @@
 
 rclpy's Python executors rebuild their wait set from every entity of the node at each
 wake-up (parameter services, timers, subscriptions, guard conditions) and hand the
-message to a callback; on the 2-core VM of docs/operations.md that costs 0.3-0.5 ms per
-message on each side of an evaluation round trip. The evaluation topics are on the
+message to a callback; on the 2-core VM of docs/operations.md that cost 0.3-0.4 ms per
+message received (half the difference of bench_nodes.py's two transport floors, three runs). The evaluation topics are on the
 critical path of every batch, so their readers wait on a one-subscription rcl wait set in
 a dedicated thread instead (the same calls ``rclpy.wait_for_message`` makes) and call
 the handler there.

@@ -101,8 +101,7 @@ class EvaluatorNode(Node):
             self, String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST, INPUT_DEPTH), self._on_request,
             "evaluator-requests",
             content_filter_options=request_filter(self.get_name()) if self.filter_requests else None)
-        self.requests = self._requests.subscription
-        self.content_filter = self.requests.is_cft_enabled  # fixed when the subscription is made
+        self.content_filter = self._requests.subscription.is_cft_enabled  # fixed when it is made
         if self.filter_requests and not self.content_filter:
             self.get_logger().warning("requests are not filtered by the middleware (unsupported, or "
                                       f"a node name over {FILTER_MAX_NAME} characters): every request "
