@@ -2,8 +2,8 @@
 
 Every document carries ``"schema": "<name>@<version>"``; the documents are
 manifest@1, constraints@1, eval_request@2 (eval_request@1 is still read),
-eval_result@1, plan@1, select@1, timeline@1, status@1 and error@1
-(docs/wire_formats.md). Decoding validates and raises one :class:`DecodeError` whose
+eval_result@1, plan@1, select@2, timeline@2, status@2, error@2 (their version 1 is still
+read) and cancel@1 (docs/wire_formats.md). Decoding validates and raises one :class:`DecodeError` whose
 ``path`` is the JSON path of the offending field. :mod:`msg_adapters.topics` holds the
 topic table and QoS.
 
@@ -12,23 +12,23 @@ Public surface::
     encode(obj) -> str                  decode(text, expected=None) -> object
     decode_manifest(text), decode_constraints(text), ... one per schema
     load_manifest_yaml(path), load_constraints_yaml(path), load_yaml(path)
-    report(exc, topic, raw) -> ErrorReport (the error@1 record of a rejection)
+    report(exc, topic, raw) -> ErrorReport (the error@2 record of a rejection)
 """
-from .codec import (DOCUMENTS, decode, decode_constraints, decode_error, decode_eval_request,
-                    decode_eval_result, decode_manifest, decode_plan, decode_select,
-                    decode_status, decode_timeline, decode_tree, encode, encode_doc)
+from .codec import (DOCUMENTS, decode, decode_cancel, decode_constraints, decode_error,
+                    decode_eval_request, decode_eval_result, decode_manifest, decode_plan,
+                    decode_select, decode_status, decode_timeline, decode_tree, encode, encode_doc)
 from .errors import DecodeError
-from .messages import (ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef, Selection,
-                       Status, TimelineMessage)
-from .status import report
+from .messages import (Cancel, ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef,
+                       Selection, Status, TimelineMessage)
+from .status import report, request_id_of
 from .yaml_io import (dump_yaml, load_constraints_yaml, load_manifest_yaml, load_select_yaml,
                       load_yaml, parse_yaml)
 
 __all__ = [
-    "DOCUMENTS", "DecodeError", "ErrorReport", "EvalRequest", "EvalResult", "PlanSet",
-    "ProblemRef", "Selection", "Status", "TimelineMessage", "decode", "decode_constraints",
-    "decode_error", "decode_eval_request", "decode_eval_result", "decode_manifest", "decode_plan",
+    "DOCUMENTS", "Cancel", "DecodeError", "ErrorReport", "EvalRequest", "EvalResult", "PlanSet",
+    "ProblemRef", "Selection", "Status", "TimelineMessage", "decode", "decode_cancel",
+    "decode_constraints", "decode_error", "decode_eval_request", "decode_eval_result", "decode_manifest", "decode_plan",
     "decode_select", "decode_status", "decode_timeline", "decode_tree", "dump_yaml", "encode",
     "encode_doc", "load_constraints_yaml", "load_manifest_yaml", "load_select_yaml", "load_yaml",
-    "parse_yaml", "report",
+    "parse_yaml", "report", "request_id_of",
 ]

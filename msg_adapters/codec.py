@@ -14,6 +14,7 @@ from typing import Any, Callable, Dict, Mapping, Optional, Tuple
 
 from deploy_planner.model import Constraints, Manifest
 
+from . import cancel as _cancel
 from . import constraints as _constraints
 from . import evaluation as _evaluation
 from . import manifest as _manifest
@@ -23,7 +24,7 @@ from . import status as _status
 from . import timeline as _timeline
 from ._tree import MAX_DOCUMENT_CHARS, check_tree, dumps, parse_json
 from .errors import DecodeError
-from .messages import (ErrorReport, EvalRequest, EvalResult, PlanSet, Selection, Status,
+from .messages import (Cancel, ErrorReport, EvalRequest, EvalResult, PlanSet, Selection, Status,
                        TimelineMessage)
 from .schemas import validate
 
@@ -58,10 +59,15 @@ DOCUMENTS: Dict[str, DocumentType] = {d.name: d for d in (
                  older={1: _evaluation.build_request_v1}),
     DocumentType("eval_result", 1, EvalResult, _evaluation.encode_result, _evaluation.build_result),
     DocumentType("plan", 1, PlanSet, _plan.encode, _plan.build),
-    DocumentType("select", 1, Selection, _selection.encode, _selection.build),
-    DocumentType("timeline", 1, TimelineMessage, _timeline.encode, _timeline.build),
-    DocumentType("status", 1, Status, _status.encode_status, _status.build_status),
-    DocumentType("error", 1, ErrorReport, _status.encode_error, _status.build_error),
+    DocumentType("select", 2, Selection, _selection.encode, _selection.build,
+                 older={1: _selection.build_v1}),
+    DocumentType("timeline", 2, TimelineMessage, _timeline.encode, _timeline.build,
+                 older={1: _timeline.build_v1}),
+    DocumentType("status", 2, Status, _status.encode_status, _status.build_status,
+                 older={1: _status.build_status_v1}),
+    DocumentType("error", 2, ErrorReport, _status.encode_error, _status.build_error,
+                 older={1: _status.build_error_v1}),
+    DocumentType("cancel", 1, Cancel, _cancel.encode, _cancel.build),
 )}
 
 _BY_TYPE = {d.type: d for d in DOCUMENTS.values()}
@@ -148,3 +154,4 @@ decode_select = _decoder("select")
 decode_timeline = _decoder("timeline")
 decode_status = _decoder("status")
 decode_error = _decoder("error")
+decode_cancel = _decoder("cancel")

@@ -69,11 +69,22 @@ class PlanSet:
 
 @dataclass(frozen=True)
 class Selection:
-    """Which plan of run ``run_id`` to schedule: an index into the front or a policy."""
+    """Which plan of run ``run_id`` to schedule: an index into the front or a policy.
+    ``request_id`` (select@2) is echoed in the timeline or the error@2 that answers it."""
 
     run_id: str
     plan_index: Optional[int] = None
     policy: Optional[str] = None
+    request_id: Optional[str] = None
+
+
+@dataclass(frozen=True)
+class Cancel:
+    """Abort run ``run_id`` (running or queued; ``*``: every run); ``request_id`` is echoed
+    in the error@2 that rejects it."""
+
+    run_id: str
+    request_id: str
 
 
 @dataclass
@@ -83,11 +94,13 @@ class TimelineMessage:
     run_id: str
     manifest_id: str
     timeline: object
+    request_id: Optional[str] = None  # the select@2 it answers (None: scheduled on a new plan)
 
 
 @dataclass(frozen=True)
 class Status:
-    """Progress of a planning run. ``hypervolume`` and ``eta_s`` [s] are None when unknown."""
+    """Progress of a planning run (``state``: queued, running, finished, aborted; idle).
+    ``hypervolume`` and ``eta_s`` [s] are None when unknown."""
 
     run_id: str
     state: str
@@ -111,3 +124,4 @@ class ErrorReport:
     source_schema: Optional[str] = None
     raw_truncated: bool = False
     node: str = ""
+    request_id: Optional[str] = None  # that of the rejected select@2 or cancel@1, if readable

@@ -4,7 +4,8 @@ The schemas state types, required fields, ranges and ``additionalProperties:
 false``; cross-field physics (periapsis above the surface, payload within
 capacity, order versus releases, epochs in sequence) is checked by hand in
 the per-document modules. Every schema is written for version 1, except
-eval_request's (version 2; version 1 is still read).
+eval_request's, select's, timeline's, status's and error's (version 2; version 1 is
+still read).
 """
 from __future__ import annotations
 
@@ -158,16 +159,22 @@ PLAN = _obj({
 
 SELECTION_POLICIES = ("min_propellant", "min_duration", "knee")
 
-SELECT = _obj({
+_SELECT_FIELDS = {
     **_HEADER,
     "run_id": ID,
     "plan_index": {"type": ["integer", "null"], "minimum": 0},
     "policy": {"enum": [*SELECTION_POLICIES, None]},
-}, required=("schema", "run_id"))
+}
+SELECT_1 = _obj(_SELECT_FIELDS, required=("schema", "run_id"))
+#: select@2: select@1 and the console's request id, echoed in the answer (timeline or error).
+SELECT = _obj({**_SELECT_FIELDS, "request_id": _nullable(ID)}, required=("schema", "run_id"))
+
+#: cancel@1: a run id, or "*" for the running run and every queued one.
+CANCEL = _obj({**_HEADER, "run_id": ID, "request_id": ID}, required=("schema", "run_id", "request_id"))
 
 EVENT_KINDS = ("burn", "coast", "drift_wait", "phasing", "release", "disposal")
 
-TIMELINE = _obj({
+_TIMELINE_FIELDS = {
     **_HEADER,
     "run_id": ID,
     "manifest_id": ID,
@@ -178,23 +185,34 @@ TIMELINE = _obj({
         "satellite_id": {"anyOf": [ID, {"type": "null"}]},
         "details": {"type": "object"},
     }, required=("kind", "start", "end"))},
-}, required=("schema", "run_id", "manifest_id", "plan_index", "events"))
+}
+_TIMELINE_REQUIRED = ("schema", "run_id", "manifest_id", "plan_index", "events")
+TIMELINE_1 = _obj(_TIMELINE_FIELDS, required=_TIMELINE_REQUIRED)
+#: timeline@2: timeline@1 and the request id of the select@2 it answers (if any).
+TIMELINE = _obj({**_TIMELINE_FIELDS, "request_id": _nullable(ID)}, required=_TIMELINE_REQUIRED)
 
-RUN_STATES = ("idle", "running", "finished", "aborted")
+#: status@2 states; status@1 had all but "queued".
+RUN_STATES = ("idle", "queued", "running", "finished", "aborted")
 
-STATUS = _obj({
-    **_HEADER,
-    "run_id": ID,
-    "node": {"type": "string", "maxLength": 128},
-    "state": {"enum": list(RUN_STATES)},
-    "generation": COUNT,
-    "evaluations": COUNT,
-    "front_size": COUNT,
-    "hypervolume": {"type": ["number", "null"], "minimum": 0},
-    "eta_s": {"type": ["number", "null"], "minimum": 0},
-}, required=("schema", "run_id", "state", "generation", "evaluations", "front_size"))
 
-ERROR = _obj({
+def _status(states) -> Dict[str, Any]:
+    return _obj({
+        **_HEADER,
+        "run_id": ID,
+        "node": {"type": "string", "maxLength": 128},
+        "state": {"enum": list(states)},
+        "generation": COUNT,
+        "evaluations": COUNT,
+        "front_size": COUNT,
+        "hypervolume": {"type": ["number", "null"], "minimum": 0},
+        "eta_s": {"type": ["number", "null"], "minimum": 0},
+    }, required=("schema", "run_id", "state", "generation", "evaluations", "front_size"))
+
+
+STATUS_1 = _status(s for s in RUN_STATES if s != "queued")
+STATUS = _status(RUN_STATES)
+
+_ERROR_FIELDS = {
     **_HEADER,
     "source_schema": {"type": ["string", "null"], "maxLength": 128},
     "topic": {"type": "string", "maxLength": 256},
@@ -203,14 +221,20 @@ ERROR = _obj({
     "raw": {"type": "string", "maxLength": RAW_LIMIT},
     "raw_truncated": {"type": "boolean"},
     "node": {"type": "string", "maxLength": 128},
-}, required=("schema", "topic", "path", "reason", "raw"))
+}
+_ERROR_REQUIRED = ("schema", "topic", "path", "reason", "raw")
+ERROR_1 = _obj(_ERROR_FIELDS, required=_ERROR_REQUIRED)
+#: error@2: error@1 and the request id of the rejected select@2 or cancel@1 (if readable).
+ERROR = _obj({**_ERROR_FIELDS, "request_id": _nullable(ID)}, required=_ERROR_REQUIRED)
 
 #: schema name -> JSON Schema of its current version; "name@version" -> that of an older
-#: version still read (eval_request@1, which recorded bags hold).
+#: version still read (eval_request@1, select@1, timeline@1, status@1, error@1: recorded bags
+#: hold them).
 SCHEMAS: Dict[str, Dict[str, Any]] = {
     "manifest": MANIFEST, "constraints": CONSTRAINTS, "eval_request": EVAL_REQUEST,
     "eval_result": EVAL_RESULT, "plan": PLAN, "select": SELECT, "timeline": TIMELINE,
-    "status": STATUS, "error": ERROR, "eval_request@1": EVAL_REQUEST_1,
+    "status": STATUS, "error": ERROR, "cancel": CANCEL, "eval_request@1": EVAL_REQUEST_1,
+    "select@1": SELECT_1, "timeline@1": TIMELINE_1, "status@1": STATUS_1, "error@1": ERROR_1,
 }
 
 

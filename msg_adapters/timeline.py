@@ -1,5 +1,7 @@
-"""timeline@1 <-> :class:`~msg_adapters.messages.TimelineMessage` of a
-:class:`deploy_planner.model.Timeline`.
+"""timeline@2 <-> :class:`~msg_adapters.messages.TimelineMessage` of a
+:class:`deploy_planner.model.Timeline`. ``request_id`` (optional) is that of the select@2
+the timeline answers; a timeline scheduled on a new plan has none. timeline@1 (without
+``request_id``) is still read.
 
 Checks beyond the schema: epochs are UTC ISO-8601, each event ends no earlier
 than it starts, events are sorted by start, a release names its satellite.
@@ -16,15 +18,18 @@ from .errors import DecodeError
 from .messages import TimelineMessage
 
 NAME = "timeline"
-VERSION = 1
+VERSION = 2
 
 
 def encode(tm: TimelineMessage) -> Dict[str, Any]:
     t = tm.timeline
-    return {"schema": f"{NAME}@{VERSION}", "run_id": tm.run_id, "manifest_id": tm.manifest_id,
-            "plan_index": int(t.plan_index),
-            "events": [{"kind": e.kind, "start": e.start, "end": e.end, "satellite_id": e.satellite_id,
-                        "details": copy.deepcopy(e.details)} for e in t.events]}
+    doc = {"schema": f"{NAME}@{VERSION}", "run_id": tm.run_id, "manifest_id": tm.manifest_id,
+           "plan_index": int(t.plan_index),
+           "events": [{"kind": e.kind, "start": e.start, "end": e.end, "satellite_id": e.satellite_id,
+                       "details": copy.deepcopy(e.details)} for e in t.events]}
+    if tm.request_id is not None:
+        doc["request_id"] = tm.request_id
+    return doc
 
 
 def build(d: Dict[str, Any]) -> TimelineMessage:
@@ -45,4 +50,10 @@ def build(d: Dict[str, Any]) -> TimelineMessage:
         events.append(TimelineEvent(kind=ed["kind"], start=ed["start"], end=ed["end"],
                                     satellite_id=sid, details=dict(ed.get("details", {}))))
     return TimelineMessage(run_id=d["run_id"], manifest_id=d["manifest_id"],
-                           timeline=Timeline(plan_index=d["plan_index"], events=events))
+                           timeline=Timeline(plan_index=d["plan_index"], events=events),
+                           request_id=d.get("request_id"))
+
+
+def build_v1(d: Dict[str, Any]) -> TimelineMessage:
+    """timeline@1: the same without a request id."""
+    return build(d)

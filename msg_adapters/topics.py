@@ -72,10 +72,12 @@ SELECT = Topic("/deploy/select", "select", RELIABLE, "console -> scheduler")
 TIMELINE = Topic("/deploy/timeline", "timeline", LATCHED, "scheduler -> consoles")
 STATUS = Topic("/deploy/status", "status", RELIABLE, "all nodes")
 ERRORS = Topic("/deploy/errors", "error", RELIABLE_DEEP, "all nodes")
+#: Not latched: a cancel must not reach a planner started after it (a new run would die).
+CANCEL = Topic("/deploy/cancel", "cancel", RELIABLE, "console -> planner")
 
-#: topic name -> Topic, in DESIGN.md order.
+#: topic name -> Topic, in DESIGN.md order (then the topics added since).
 TOPICS: Dict[str, Topic] = {t.name: t for t in (
-    MANIFEST, CONSTRAINTS, EVAL_REQUEST, EVAL_RESULT, PLAN, SELECT, TIMELINE, STATUS, ERRORS)}
+    MANIFEST, CONSTRAINTS, EVAL_REQUEST, EVAL_RESULT, PLAN, SELECT, TIMELINE, STATUS, ERRORS, CANCEL)}
 
 
 def topic_for_schema(schema_name: str) -> Topic:

@@ -2,7 +2,8 @@
 
 Keys are schema names; ``"name@version"`` keys are a second version of one schema (the
 ``eval_request`` sample is version 1, the one with text candidates, and ``"eval_request@2"``
-the same request as the planner writes it now).
+the same request as the planner writes it now; ``"select"`` is select@1, ``"select@2"`` one
+with a request id).
 """
 import json
 
@@ -54,6 +55,8 @@ _SAMPLES = {
                  "propellant": 25.0, "duration": 60.04, "feasible": True, "violations": [],
                  "disposal": None}]},
     "select": {"schema": "select@1", "run_id": "run-1", "plan_index": 0},
+    "select@2": {"schema": "select@2", "run_id": "run-1", "policy": "knee", "request_id": "sel-1"},
+    "cancel": {"schema": "cancel@1", "run_id": "*", "request_id": "cancel-1"},
     "timeline": {"schema": "timeline@1", "run_id": "run-1", "manifest_id": "demo", "plan_index": 0,
                  "events": [
                      {"kind": "burn", "start": "2026-01-01T00:00:00.000Z",

@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 from deploy_planner.astro.bodies import BODIES
 from deploy_planner.model import (Constraints, Leg, Manifest, Orbit, Plan, Release, Satellite,
                                   Timeline, TimelineEvent, Vehicle)
-from msg_adapters.messages import (ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef,
+from msg_adapters.messages import (Cancel, ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef,
                                    Selection, Status, TimelineMessage)
 from msg_adapters.schemas import EVENT_KINDS, RUN_STATES, SELECTION_POLICIES
 
@@ -125,9 +125,13 @@ def plan_sets(draw):
 
 @st.composite
 def selections(draw):
+    rid = draw(st.none() | ids)
     if draw(st.booleans()):
-        return Selection(run_id=draw(ids), plan_index=draw(st.integers(0, 10 ** 6)))
-    return Selection(run_id=draw(ids), policy=draw(st.sampled_from(SELECTION_POLICIES)))
+        return Selection(run_id=draw(ids), plan_index=draw(st.integers(0, 10 ** 6)), request_id=rid)
+    return Selection(run_id=draw(ids), policy=draw(st.sampled_from(SELECTION_POLICIES)), request_id=rid)
+
+
+cancels = st.builds(Cancel, run_id=st.just("*") | ids, request_id=ids)
 
 
 @st.composite
@@ -142,7 +146,8 @@ def timelines(draw):
         events.append(TimelineEvent(kind=kind, start=iso(t), end=iso(end), satellite_id=sid,
                                     details=draw(json_objects)))
     return TimelineMessage(run_id=draw(ids), manifest_id=draw(ids),
-                           timeline=Timeline(plan_index=draw(st.integers(0, 1000)), events=events))
+                           timeline=Timeline(plan_index=draw(st.integers(0, 1000)), events=events),
+                           request_id=draw(st.none() | ids))
 
 
 statuses = st.builds(Status, run_id=ids, state=st.sampled_from(RUN_STATES),
@@ -153,11 +158,12 @@ statuses = st.builds(Status, run_id=ids, state=st.sampled_from(RUN_STATES),
 error_reports = st.builds(ErrorReport, topic=st.text(max_size=30), path=st.text(max_size=30),
                           reason=st.text(max_size=60), raw=st.text(max_size=200),
                           source_schema=st.none() | st.text(max_size=20),
-                          raw_truncated=st.booleans(), node=st.just("") | ids)
+                          raw_truncated=st.booleans(), node=st.just("") | ids,
+                          request_id=st.none() | ids)
 
 #: schema name -> strategy of valid objects of that document.
 BY_SCHEMA = {
     "manifest": manifests(), "constraints": constraints(), "eval_request": eval_requests(),
     "eval_result": eval_results(), "plan": plan_sets(), "select": selections(),
-    "timeline": timelines(), "status": statuses, "error": error_reports,
+    "timeline": timelines(), "status": statuses, "error": error_reports, "cancel": cancels,
 }
