@@ -202,29 +202,32 @@ class Dispatcher:
     (``@*``: any evaluator). The first result per chunk wins, later ones are
     ignored. A chunk unanswered after ``timeout_s`` is re-sent to another live
     evaluator and its assignee is suspected (left out of new assignments until
-    it answers again or leaves the graph); when no evaluator is left, or none is
+    it answers again, leaves the graph, comes back as a new process under the same
+    name, or ``suspect_ttl_s`` has passed); when no evaluator is left, or none is
     known, the chunk is evaluated by ``local(rows)`` if ``fallback`` is on, else
     the dispatcher waits for evaluators.
 
-    ``send(request_id, rows)`` publishes; ``evaluators()`` lists the evaluator
-    names present now (graph discovery; its answer is reused for ``presence_ttl_s``
-    seconds between batches, a re-dispatch always asks again); ``deliver(...)`` is
-    called with every result received (any thread).
+    ``send(request_id, rows)`` publishes; ``evaluators()`` lists the evaluators
+    present now, as names or as ``(name, incarnation)`` pairs (graph discovery; the
+    incarnation is anything that changes when the process behind a name is replaced,
+    e.g. its endpoint GID; the answer is reused for ``presence_ttl_s`` seconds between
+    batches, a re-dispatch always asks again); ``deliver(...)`` is called with every
+    result received (any thread).
     """
 
     def __init__(self, send: Callable[[str, np.ndarray], None], evaluators: Callable[[], Sequence[str]],
                  local: Callable[[np.ndarray], np.ndarray], timeout_s: float = 5.0,
                  fallback: bool = True, min_chunk: int = 1,
                  warn: Callable[[str], None] = log.warning, poll_s: float = 0.05,
-                 presence_ttl_s: float = 0.0):
+                 presence_ttl_s: float = 0.0, suspect_ttl_s: float = 30.0):
         self.send, self.evaluators, self.local = send, evaluators, local
         self.timeout_s, self.fallback, self.min_chunk = float(timeout_s), bool(fallback), int(min_chunk)
         self.warn, self.poll_s = warn, float(poll_s)
-        self.presence_ttl_s = float(presence_ttl_s)
-        self._present = (float("-inf"), [])  # (monotonic time of the query, names)
+        self.presence_ttl_s, self.suspect_ttl_s = float(presence_ttl_s), float(suspect_ttl_s)
+        self._present = (float("-inf"), {})  # (monotonic time of the query, {name: incarnation})
         self._cv = threading.Condition()
         self._pending: Dict[str, _Chunk] = {}
-        self._suspects: Dict[str, float] = {}
+        self._suspects: Dict[str, tuple] = {}  # name -> (monotonic time, incarnation)
         self._seq = 0
         self._cancel = threading.Event()
         self._warned_local = False
@@ -233,22 +236,31 @@ class Dispatcher:
                       "last_round_trip_ms": 0.0}
 
     # evaluator bookkeeping ------------------------------------------------------------
-    def _present_now(self, fresh: bool) -> List[str]:
-        asked, names = self._present
+    def _present_now(self, fresh: bool) -> Dict[str, object]:
+        asked, present = self._present
         now = time.monotonic()
         if fresh or now - asked >= self.presence_ttl_s:
-            names = sorted(set(self.evaluators()))
-            self._present = (now, names)
-        return names
+            present = {}
+            for item in self.evaluators():
+                name, token = item if isinstance(item, tuple) else (item, None)
+                present.setdefault(name, token)
+            self._present = (now, present)
+        return present
 
     def live(self, fresh: bool = False) -> List[str]:
         """Evaluators present and not suspected (``fresh``: ask the graph now)."""
         present = self._present_now(fresh)
+        now = time.monotonic()
         with self._cv:
-            for name in list(self._suspects):
-                if name not in present:
+            for name, (since, token) in list(self._suspects.items()):
+                if (name not in present or present[name] != token
+                        or now - since >= self.suspect_ttl_s):
                     del self._suspects[name]
-            return [n for n in present if n not in self._suspects]
+            return [n for n in sorted(present) if n not in self._suspects]
+
+    def _suspect(self, name: str, now: float) -> None:
+        """Leave ``name`` out of new assignments (its current incarnation); call under the lock."""
+        self._suspects[name] = (now, self._present[1].get(name))
 
     def cancel(self) -> None:
         """Abandon waits (the running batch raises :class:`DispatchCancelled`)."""
@@ -260,7 +272,7 @@ class Dispatcher:
         """Re-arm after :meth:`cancel` (new run)."""
         self._cancel.clear()
         self._warned_local = False
-        self._present = (float("-inf"), [])
+        self._present = (float("-inf"), {})
 
     def deliver(self, request_id: str, costs, evaluator: str = "") -> bool:
         """A result arrived; True if it was the first answer for its chunk."""
@@ -354,7 +366,7 @@ class Dispatcher:
                     self._cv.wait(min(ch.deadline for ch in open_) - now + 1e-3)
                     continue
                 for ch in late:
-                    self._suspects[ch.assignee] = now
+                    self._suspect(ch.assignee, now)
             for ch in late:  # outside the lock: discovery and publishing
                 self._redispatch(run_id, chunks, ch)
 

@@ -132,3 +132,38 @@ def test_dispatcher_asks_the_graph_when_no_evaluator_is_cached():
     present.append("a")  # an evaluator appears: used at the next batch despite the ttl
     d.evaluate("run", rows)
     assert d.stats["remote_rows"] == 2 and d.stats["requests"] == 1
+
+
+def test_dispatcher_uses_an_evaluator_restarted_under_the_same_name():
+    """A suspect that comes back as a new process (new incarnation, same name) gets work
+    again; the dead incarnation's name alone does not keep it suspected."""
+    incarnation = {"a": 1, "b": 1}
+    answering = {"a"}
+    sent = []
+
+    def send(rid, rows):
+        sent.append(rid)
+        who = remote.request_assignee(rid)
+        if who in answering:
+            threading.Timer(0.01, lambda: d.deliver(rid, remote.encode_costs(rows[:, :2]), who)).start()
+    d = remote.Dispatcher(send, lambda: [(n, incarnation[n]) for n in sorted(incarnation)],
+                          lambda rows: rows[:, :2], timeout_s=0.2)
+    rows = np.arange(12.0).reshape(6, 2)
+    d.evaluate("run", rows)
+    assert d.stats["redispatched"] == 1 and d.live(fresh=True) == ["a"]  # b died silently
+    incarnation["b"] = 2  # b restarted: same name, new endpoint
+    answering.add("b")
+    sent.clear()
+    assert np.array_equal(d.evaluate("run", rows), rows[:, :2])
+    assert {remote.request_assignee(r) for r in sent} == {"a", "b"} and d.stats["redispatched"] == 1
+
+
+def test_dispatcher_suspicion_expires():
+    d, sent, local = _dispatcher({"a"}, timeout_s=0.2)
+    d.suspect_ttl_s = 0.3
+    rows = np.arange(12.0).reshape(6, 2)
+    d.evaluate("run", rows)
+    assert d.live() == ["a"]
+    import time
+    time.sleep(0.35)
+    assert d.live(fresh=True) == ["a", "b"]  # given another chance
