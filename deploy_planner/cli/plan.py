@@ -6,8 +6,10 @@
 runs the optimiser its constraints name, and writes
 
 * ``DIR/plan.json``: the front as a plan@1 document (docs/plan_json.md),
-* ``DIR/front.png``: propellant against duration, feasible and infeasible plans,
-* ``DIR/timeline.png``: the events of the fastest and of the cheapest plan,
+* ``DIR/front.png``: propellant against duration, feasible and infeasible plans, with the
+  cheapest, fastest and knee plans and the scheduled one (the knee) marked,
+* ``DIR/timeline.png``: the dated events of the scheduled plan, then of the cheapest and the
+  fastest (one panel each, UTC dates),
 
 then prints, for the fastest and the cheapest plan, a per-release table like
 seed 000 Table 4.14. A progress line is written to stderr.
@@ -16,6 +18,7 @@ import json
 import sys
 import time
 from pathlib import Path
+from typing import Optional
 
 from ..planning import load_scenario, plan
 from ._format import table
@@ -84,57 +87,60 @@ def release_table(p) -> str:
     return table(heads, rows)
 
 
-def write_outputs(out: Path, manifest, plans, info, run_id: str):
+def picks(plans) -> dict:
+    """Indices of the cheapest, fastest and knee plans, by the scheduler's rule
+    (:func:`deploy_planner.nodes.scheduler.choose`: among the feasible plans when there are any)."""
+    from ..nodes.scheduler import choose
+
+    return {name: choose(plans, name) for name in ("cheapest", "fastest", "knee")}
+
+
+def write_outputs(out: Path, manifest, plans, info, run_id: str, selected: Optional[int] = None):
+    """Write ``plan.json``, ``front.png`` and ``timeline.png`` into ``out``.
+
+    ``selected`` is the index into ``plans`` of the scheduled plan (the timeline draws it first
+    and the front rings it); default the knee, which is the scheduler's default policy.
+    """
     from msg_adapters import PlanSet, encode
 
     out.mkdir(parents=True, exist_ok=True)
     doc = json.loads(encode(PlanSet(run_id=run_id, manifest_id=manifest.id, plans=plans, body=manifest.body)))
     (out / "plan.json").write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
-    _figures(out, manifest, plans)
+    _figures(out, manifest, plans, run_id, selected)
 
 
-def _figures(out: Path, manifest, plans):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ..astro.epochs import iso_to_jd
+def _figures(out: Path, manifest, plans, run_id: str, selected: Optional[int] = None):
+    """front.png (every plan; cheapest, fastest, knee and the scheduled plan marked) and
+    timeline.png (the scheduled plan, then the cheapest and the fastest when they differ)."""
+    from .. import plots
     from ..schedule import timeline
 
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for feas, mk, lab in ((True, "o", "feasible"), (False, "x", "infeasible")):
-        pts = [(p.duration, p.propellant) for p in plans if p.feasible == feas]
-        if pts:
-            ax.plot(*zip(*pts), mk, label=lab)
-    ax.set_xlabel("duration [d]")
-    ax.set_ylabel("propellant [kg]")
-    ax.set_title(f"{manifest.id}: front of {len(plans)} plans")
-    ax.grid(True, alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(out / "front.png", dpi=110)
-    plt.close(fig)
+    chosen = picks(plans)
+    if selected is None:
+        selected = chosen["knee"]
+    if not 0 <= selected < len(plans):
+        raise ValueError(f"selected: plan index {selected} outside the front of {len(plans)} plans")
+    head = f"{manifest.id}, run {run_id}"
+    n_feas = sum(p.feasible for p in plans)
+    plots.save(plots.front_figure(plans, chosen, selected, f"{head}: front of {len(plans)} plans ({n_feas} feasible)"),
+               out / "front.png")
 
-    picks = {"fastest": min(plans, key=lambda p: p.duration), "cheapest": plans[0]}
-    colours = {"coast": "0.8", "burn": "tab:red", "drift_wait": "tab:blue", "phasing": "tab:orange",
-               "disposal": "tab:gray"}
-    fig, ax = plt.subplots(figsize=(9, 2.8))
-    jd0 = manifest.start_jd
-    for y, (name, p) in enumerate(picks.items()):
-        for e in timeline(p, manifest.start_epoch).events:
-            s, t = iso_to_jd(e.start) - jd0, iso_to_jd(e.end) - jd0
-            if e.kind == "release":
-                ax.plot([s, s], [y - 0.4, y + 0.4], "k-", lw=1)
-                ax.text(s, y + 0.42, e.satellite_id, fontsize=7, ha="center")
-            else:
-                ax.barh(y, max(t - s, 1e-6), left=s, height=0.5, color=colours.get(e.kind, "k"))
-    ax.set_yticks(range(len(picks)), list(picks))
-    ax.set_xlabel("days since start")
-    handles = [plt.Rectangle((0, 0), 1, 1, color=c) for c in colours.values()]
-    ax.legend(handles, list(colours), fontsize=7, ncol=5, loc="lower right")
-    fig.tight_layout()
-    fig.savefig(out / "timeline.png", dpi=110)
-    plt.close(fig)
+    rows = {selected: ["scheduled"]}
+    for name in ("cheapest", "fastest"):
+        rows.setdefault(chosen[name], []).append(name)
+    for name in ("knee", "cheapest", "fastest"):
+        if chosen[name] == selected and name not in rows[selected]:
+            rows[selected].append(name)
+    panels = []
+    for k, names in rows.items():
+        p = plans[k]
+        what = names[0] + (f" ({', '.join(names[1:])})" if len(names) > 1 else "")
+        flag = "" if p.feasible else ", INFEASIBLE"
+        label = (f"{what}: plan #{k}, {p.propellant:.2f} kg, {p.duration:.1f} d, "
+                 f"order {'-'.join(map(str, p.order))}{flag}")
+        panels.append((label, timeline(p, manifest.start_epoch, plan_index=k)))
+    title = f"{head}: timeline of plan #{selected} (scheduled)"
+    plots.save(plots.timeline_figure(panels, title), out / "timeline.png")
 
 
 def _override(constraints, args):
