@@ -374,17 +374,24 @@ def run(domain_id=None) -> dict:
     import tempfile
 
     cores = os.cpu_count() or 1
-    if domain_id is None:
-        domain_id = int(os.environ.get("ROS_DOMAIN_ID") or 1 + os.getpid() % 100)
+    if domain_id is None and os.environ.get("ROS_DOMAIN_ID"):
+        domain_id = int(os.environ["ROS_DOMAIN_ID"])
+    if domain_id is None:  # four domains no socket on this machine uses, reserved while run() lasts
+        from deploy_planner.nodes.dds import free_domains
+
+        lease = free_domains(4, start=os.getpid())
+        domains = lease.ids
+    else:
+        domains = [domain_id + k for k in range(4)]
     print(f"bench_nodes: {os.path.basename(SCENARIO)}, MOPSO 20 x 30, seed 0; {cores} cores, "
-          f"ROS_DOMAIN_ID={domain_id}-{domain_id + 3} (loopback), best of {REPEATS} rounds; load average "
+          f"ROS_DOMAIN_ID {', '.join(map(str, domains))} (loopback), best of {REPEATS} rounds; load average "
           f"{os.getloadavg()[0]:.2f} at start", flush=True)
     from deploy_planner.nodes._common import warm_up
 
     warm_up()
     logdir = tempfile.mkdtemp(prefix="bench_nodes_")
-    floor = transport_floor(domain_id, logdir)
-    via_executor = transport_floor(domain_id, logdir, executor=True)
+    floor = transport_floor(domains[0], logdir)
+    via_executor = transport_floor(domains[0], logdir, executor=True)
     print(f"transport floor (rclpy + Fast DDS, no planning code): {floor['request_chars']}-character "
           f"request and 1 kB answer between two processes, round trip {floor['median_ms']:.2f} ms "
           f"median (p10 {floor['p10_ms']:.2f}, p90 {floor['p90_ms']:.2f}) of {PING_SAMPLES} with the "
@@ -404,7 +411,7 @@ def run(domain_id=None) -> dict:
     sets = {}
     try:
         for q, (key, (n_e, ev_workers, _)) in enumerate(specs.items()):
-            sets[key] = NodeSet(n_e, ev_workers, domain_id + 1 + q, logdir)
+            sets[key] = NodeSet(n_e, ev_workers, domains[1 + q], logdir)
         for ns in sets.values():
             ns.wait_ready()
         # rounds of every configuration once: the machine's speed drifts by tens of per cent

@@ -1,8 +1,15 @@
-"""Shared pytest setup: numba cache location and the opt-in ``validate`` marker.
+"""Shared pytest setup: numba cache location, the opt-in ``validate`` marker, DDS domains.
 
 ``make validate`` runs ``pytest -m validate --run-validate``; without
 ``--run-validate`` tests marked ``validate`` (long reference runs) are skipped.
+
+Every test that talks DDS takes the ``domain_id`` fixture: ``ROS_DOMAIN_ID`` when it is set
+(the run stops if a process on this machine already uses that domain), else a domain of the
+test's own that no socket on this machine uses, reserved until the test ends
+(deploy_planner.nodes.dds.free_domains), so that ``make test`` beside a running node set, or
+beside another test run, never shares its domain.
 """
+import itertools
 import os
 import tempfile
 
@@ -10,6 +17,11 @@ os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(os.path.dirname(os.path.di
     os.path.abspath(__file__))), ".numba_cache"))
 
 import pytest  # noqa: E402
+
+from deploy_planner.nodes import dds  # noqa: E402
+
+_DOMAIN_START = itertools.count(os.getpid() * 7)  # where the next test's search for a free domain starts
+_CHECKED_FIXED = []
 
 
 def pytest_addoption(parser):
@@ -50,3 +62,28 @@ def compiled_node_kernels():
 
         with tempfile.TemporaryDirectory() as out:
             deploy_ops(["replan", bag, "--out", os.path.join(out, "plan.json")])
+
+
+def fixed_domain():
+    """``ROS_DOMAIN_ID`` as an int, None when unset or empty."""
+    value = os.environ.get("ROS_DOMAIN_ID", "").strip()
+    return int(value) if value else None
+
+
+@pytest.fixture
+def domain_id():
+    """This test's DDS domain: ``ROS_DOMAIN_ID`` if set, else a free one reserved for the test."""
+    fixed = fixed_domain()
+    if fixed is not None:
+        if not _CHECKED_FIXED:  # before any of this run's own participants exist
+            if dds.domain_in_use(fixed):
+                pytest.exit(f"ROS_DOMAIN_ID={fixed} is in use on this machine (a UDP port of "
+                            f"{dds.domain_ports(fixed)[0]}-{dds.domain_ports(fixed)[-1]} is bound): "
+                            "stop that node set, or unset ROS_DOMAIN_ID so that the tests pick free "
+                            "domains", returncode=4)
+            _CHECKED_FIXED.append(fixed)
+        yield fixed
+        return
+    with dds.free_domains(1, start=next(_DOMAIN_START)) as lease:
+        yield lease.ids[0]
+

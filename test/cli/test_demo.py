@@ -24,9 +24,9 @@ def test_transfer_example_prints_the_front_and_writes_the_plot(tmp_path, capsys)
 
 
 @pytest.mark.usefixtures("compiled_node_kernels")
-def test_node_set_demo_plans_records_and_stops(tmp_path):
+def test_node_set_demo_plans_records_and_stops(tmp_path, domain_id):
     """A small budget through the real node set: timeline printed, plots, bag, clean stop."""
-    env = dict(os.environ, ROS_DOMAIN_ID=str(1 + (os.getpid() * 7 + 61) % 100),
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id),
                ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
                NUMBA_CACHE_DIR=os.environ.get("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache")),
                PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))

@@ -21,12 +21,12 @@ def test_latched_topics_are_those_of_design():
     assert all(t.qos["reliability"] == "reliable" for t in TOPICS.values())
 
 
-def test_to_rclpy_in_a_loopback_child():
+def test_to_rclpy_in_a_loopback_child(domain_id):
     pytest.importorskip("rclpy")
     code = ("import json; from msg_adapters.topics import TOPICS, to_rclpy\n"
             "print(json.dumps({n: [int(q.durability), int(q.reliability), q.depth] "
             "for n, t in TOPICS.items() for q in [to_rclpy(t.qos)]}))")
-    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID="57")
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain_id))
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
                          timeout=120, check=True, cwd=os.path.dirname(os.path.dirname(
                              os.path.dirname(os.path.abspath(__file__)))))

@@ -1,12 +1,12 @@
 """Fixtures of the node tests: real node processes on a private DDS domain (loopback only),
 a probe node in the test process, and a hard timeout per test.
 
-Every test gets its own ROS_DOMAIN_ID (derived from the pytest pid and a counter, in
-1..100) so that leftovers of one test never talk to the next; children are started in
-their own process group and killed (SIGINT, then SIGKILL) by the fixture's finalizer.
+Every test gets its own ROS_DOMAIN_ID (test/conftest.py's ``domain_id``: a free domain
+reserved for the test; ROS_DOMAIN_ID for all of them when it is set) so that leftovers of
+one test never talk to the next; children are started in their own process group and killed (SIGINT, then
+SIGKILL) by the fixture's finalizer.
 """
 import faulthandler
-import itertools
 import json
 import os
 import signal
@@ -18,7 +18,6 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-_COUNTER = itertools.count()
 TEST_TIMEOUT_S = 90
 
 
@@ -48,11 +47,6 @@ def hard_timeout(request):
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "timeout(seconds): hard limit of a node test")
-
-
-@pytest.fixture
-def domain_id():
-    return 1 + (os.getpid() * 7 + next(_COUNTER)) % 100
 
 
 @pytest.fixture

@@ -141,7 +141,7 @@ print(json.dumps([[serialize_message(String(data=t)).hex(),
 """
 
 
-def test_cdr_matches_rclpy():
+def test_cdr_matches_rclpy(domain_id):
     """Our CDR equals rclpy's both ways (run in a child: rclpy with loopback-only settings)."""
     import os
     import subprocess
@@ -149,7 +149,7 @@ def test_cdr_matches_rclpy():
 
     pytest.importorskip("rclpy")
     texts = ["", "a", "abcd", '{"schema":"status@1"}', "\u00e9\u20ac\U0001f680" * 7]
-    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID="57")
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain_id))
     out = subprocess.run([sys.executable, "-c", _RCLPY_CHECK], env=env, capture_output=True,
                          text=True, timeout=120, check=True,
                          input=json.dumps([[t, serialize_string(t).hex()] for t in texts]))
