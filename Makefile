@@ -17,6 +17,7 @@ $(STAMP): requirements.txt requirements-dev.txt setup.py
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -r requirements-dev.txt
 	$(PY) -m pip install -q -e . --no-deps
+	$(VENV)/bin/deploy-ops compile
 	touch $(STAMP)
 
 demo: $(STAMP)

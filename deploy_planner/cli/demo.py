@@ -16,8 +16,6 @@ Pareto front printed and plotted to ``DIR/j2_drift_front.png``.
 """
 import json
 import os
-import signal
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -41,7 +39,11 @@ def add_arguments(parser):
                         help="MOPSO generations (default: the scenario's)")
     parser.add_argument("--fidelity", choices=("shape_based", "analytical"), default=None,
                         help="low-thrust leg model (default: the scenario's, shape_based)")
-    parser.add_argument("--timeout", type=float, default=180.0, help="give up after S seconds")
+    parser.add_argument("--timeout", type=float, default=180.0,
+                        help="give up S seconds after publishing the manifest (default 180)")
+    parser.add_argument("--ready-timeout", type=float, default=900.0,
+                        help="wait up to S seconds for the evaluators' kernels (default 900: a first "
+                             "run on an empty cache compiles them)")
     parser.add_argument("--samples", type=int, default=None, help="--transfer-example: samples per strategy")
     parser.add_argument("--seed", type=int, default=None, help="--transfer-example: random seed")
 
@@ -73,16 +75,6 @@ def transfer_example(args) -> int:
 
 # -- the node set demo ----------------------------------------------------------------------
 
-def _die_with_parent():
-    """preexec_fn: the child gets SIGINT if the demo process dies (Linux), so no node lingers."""
-    try:
-        import ctypes
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGINT)  # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
-
-
 def scenario_documents(path, particles=None, generations=None, fidelity=None):
     """(manifest JSON text, constraints JSON text) of a scenario, with an optional MOPSO budget
     and low-thrust fidelity."""
@@ -109,26 +101,40 @@ def scenario_documents(path, particles=None, generations=None, fidelity=None):
 
 
 def start_node_set(out: Path, bag: Path, env: dict, log_dir: Path):
-    """The node set's processes (``deploy-ops up`` command lines), each in its own session."""
+    """The node set's processes (``deploy-ops up`` command lines) under a supervisor that
+    restarts a node that dies (each child in its own session, logging to ``log_dir``)."""
     from . import up
 
     args = SimpleNamespace(evaluators=EVALUATORS, bag_dir=str(out), no_recorder=False, composed=False,
-                           evaluator_workers=None,
+                           evaluator_workers=None, no_respawn=False, respawn_delay=1.0, max_restarts=5,
                            param=["planner:evaluator_wait_s:=20.0", f"recorder:bag_path:={bag}",
                                   "recorder:flush_period_s:=0.2"])
-    procs = []
-    for label, argv in up.commands(args):
-        log = open(log_dir / f"{label}.log", "wb")  # noqa: SIM115 - closed when the process ends
-        procs.append((label, subprocess.Popen(argv, env=env, stdout=log, stderr=subprocess.STDOUT,
-                                              start_new_session=True, preexec_fn=_die_with_parent)))
-    return procs
+    sup = up.supervisor(args, on_event=lambda line: print(f"  {line}", flush=True), env=env,
+                        log_dir=str(log_dir), popen_kwargs={"start_new_session": True})
+    sup.start()
+    return sup
+
+
+def wait_until_ready(s, sup, names, timeout_s: float) -> bool:
+    """Wait for the evaluators' ``ready`` (their kernels are loaded), telling the user every
+    15 s while the first run compiles the kernels; the supervisor is polled meanwhile."""
+    from ._ros import wait_for_evaluators
+
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout_s:
+        sup.poll()
+        if wait_for_evaluators(s, names, min(15.0, timeout_s - (time.monotonic() - t0))):
+            return True
+        print(f"  waiting for the evaluators' kernels ({time.monotonic() - t0:.0f} s; an empty kernel "
+              "cache is compiled once, by one process, in about 2 min on 2 cores)", flush=True)
+    return False
 
 
 def node_set_demo(args) -> int:
     import msg_adapters
     from msg_adapters import topics as T
 
-    from ._ros import session, wait_for_evaluators
+    from ._ros import session
     from .plan import write_outputs
     from .watch import bar, timeline_table
 
@@ -151,9 +157,7 @@ def node_set_demo(args) -> int:
     print(f"seed 000 §4.4.1: {len(manifest.satellites)} satellites, low thrust; node set with "
           f"{EVALUATORS} evaluator processes on ROS_DOMAIN_ID={os.environ['ROS_DOMAIN_ID']} (loopback)",
           flush=True)
-    procs = start_node_set(out, bag, env, log_dir)
-    for label, p in procs:
-        print(f"  started {label} (pid {p.pid})", flush=True)
+    sup = start_node_set(out, bag, env, log_dir)
     rc = 1
     try:
         with session("deploy_ops_demo") as s:
@@ -163,10 +167,10 @@ def node_set_demo(args) -> int:
             s.subscribe(T.TIMELINE, got["timeline"].append)
             s.subscribe(T.ERRORS, got["errors"].append)
             names = [f"evaluator_{k + 1}" for k in range(EVALUATORS)]
-            if not s.wait_for_node_set(T.MANIFEST, 60.0, min_readers=3 + EVALUATORS):
+            if not s.wait_for_node_set(T.MANIFEST, 120.0, min_readers=3 + EVALUATORS):
                 print("deploy-ops demo: the node set did not come up (see " f"{log_dir})", file=sys.stderr)
                 return 1
-            if not wait_for_evaluators(s, names, 120.0):
+            if not wait_until_ready(s, sup, names, args.ready_timeout):
                 print("deploy-ops demo: evaluators not ready; the planner may evaluate in-process",
                       file=sys.stderr)
             s.wait_for_matched(T.CONSTRAINTS, 30.0)
@@ -178,6 +182,7 @@ def node_set_demo(args) -> int:
             tty = sys.stderr.isatty()
 
             def progress():
+                sup.poll()
                 for text in got["status"]:
                     st = json.loads(text)
                     if not st["run_id"].startswith(manifest.id + "."):
@@ -223,10 +228,7 @@ def node_set_demo(args) -> int:
             s.spin_until(lambda: False, 0.5)  # the recorder takes the last messages
             rc = 0
     finally:
-        from . import up
-
-        up.stop(procs, grace_s=15.0)
-        codes = {label: p.returncode for label, p in procs}
+        codes = sup.stop(grace_s=15.0)
         print("stopped the node set (" + ", ".join(f"{k} {v}" for k, v in codes.items()) + ")")
     if bag.exists():
         print(f"recorded the session to {bag} ({bag.stat().st_size // 1024} KiB); "

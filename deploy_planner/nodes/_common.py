@@ -4,6 +4,7 @@ from __future__ import annotations
 import hashlib
 import re
 import sys
+import threading
 import time
 from typing import Callable, Iterable, Optional
 
@@ -53,8 +54,13 @@ _UNSAFE = re.compile(r"[^A-Za-z0-9_-]+")
 
 def make_run_id(manifest_id: str, manifest_text: str, constraints_text: str, n: int, seed: int) -> str:
     """``<manifest id>.<manifest digest><constraints digest>.<n>-s<seed>`` (docs/operations.md)."""
+    return f"{run_id_prefix(manifest_id, manifest_text, constraints_text)}.{n}-s{seed}"
+
+
+def run_id_prefix(manifest_id: str, manifest_text: str, constraints_text: Optional[str] = None) -> str:
+    """What every run id of this manifest text (and constraints text, if given) starts with."""
     safe = _UNSAFE.sub("_", manifest_id)[:48] or "manifest"
-    return f"{safe}.{digest(manifest_text)}{digest(constraints_text)}.{n}-s{seed}"
+    return f"{safe}.{digest(manifest_text)}" + ("" if constraints_text is None else digest(constraints_text))
 
 
 def parse_run_id(run_id: str):
@@ -74,9 +80,11 @@ def run_seed(run_id: str) -> Optional[int]:
         return None
 
 
-def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, raw) -> None:
-    """One error@1 on /deploy/errors for a rejected input, and a log line."""
-    rep = msg_adapters.report(exc, topic, raw, node=node.get_name())
+def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, raw,
+                  request_id: Optional[str] = None) -> None:
+    """One error@2 on /deploy/errors for a rejected input (with the request id of a rejected
+    select or cancel), and a log line."""
+    rep = msg_adapters.report(exc, topic, raw, node=node.get_name(), request_id=request_id)
     node.get_logger().warning(f"rejected message on {topic}: {rep.path}: {rep.reason}")
     try:
         publisher.publish(string(msg_adapters.encode(rep)))
@@ -84,37 +92,23 @@ def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, ra
         node.get_logger().error(f"could not publish the error report for {topic}: {err!r}")
 
 
-def warm_up() -> float:
+def warm_up(log: Optional[Callable[[str], None]] = None) -> float:
     """Load (or compile) the leg and route kernels before the first real batch; seconds spent.
 
-    A fresh process pays about 1 s (warm numba cache) the first time it evaluates a
-    route of each leg family; a node calls this in its worker thread at start so that the
-    first planning run does not (docs/operations.md, "Evaluation protocol"). Tiny plans:
-    impulsive, low thrust with analytical and with shape-based legs, one thread each.
-    The wire schemas' validators are built too (~0.1 s: each schema is checked against
-    the JSON Schema meta-schema once, on its first document).
+    :func:`deploy_planner.warm.compile_kernels` (one process compiles on an empty cache,
+    the others wait for it; about 1 s with a warm cache) so that the first planning run
+    does not pay it (docs/operations.md, "Evaluation protocol"). The wire schemas'
+    validators are built too (~0.1 s: each schema is checked against the JSON Schema
+    meta-schema once, on its first document).
     """
     from msg_adapters.schemas import SCHEMAS, validator
 
-    from ..model import Constraints, Manifest, Orbit, Satellite, Vehicle
-    from ..planning import plan
+    from ..warm import compile_kernels
 
     t0 = time.perf_counter()
     for name in SCHEMAS:
         validator(name)
-    sats = (Satellite("1", 5.0, Orbit(a=1.06, e=0.01, i=67.0, raan=10.0, argp=5.0)),
-            Satellite("2", 5.0, Orbit(a=1.07, e=0.02, i=66.0, raan=8.0)))
-    for propulsion, fidelity in (("impulsive", None), ("low_thrust", "analytical"),
-                                 ("low_thrust", "shape_based")):
-        low = propulsion == "low_thrust"
-        vehicle = Vehicle(dry_mass=50.0, propellant=20.0, isp=3500.0 if low else 320.0,
-                          thrust=0.5 if low else 0.0, propulsion=propulsion)
-        manifest = Manifest(id="warm_up", vehicle=vehicle, start_orbit=Orbit(a=1.05, e=0.02, i=66.0),
-                            start_epoch="2025-01-01T00:00:00Z", satellites=sats)
-        opt = {"algorithm": "mopso", "mopso": {"n_particles": 4, "n_generations": 1}, "workers": 1}
-        if fidelity:
-            opt["low_thrust"] = {"fidelity": fidelity}
-        plan(manifest, Constraints(optimiser=opt), seed=0)
+    compile_kernels(log)
     return time.perf_counter() - t0
 
 
@@ -122,7 +116,7 @@ def warm_up_logged(node, why: str) -> float:
     """:func:`warm_up` from a node's worker thread, logged; seconds spent (0 if it failed:
     ``why`` says what matters more than warming)."""
     try:
-        seconds = warm_up()
+        seconds = warm_up(node.get_logger().info)
     except Exception as exc:  # noqa: BLE001 - see why
         node.get_logger().warning(f"warm-up failed ({why}): {exc!r}")
         return 0.0
@@ -130,28 +124,72 @@ def warm_up_logged(node, why: str) -> float:
     return seconds
 
 
-def spin_and_close(make_nodes: Callable[[], Iterable], make_executor: Callable[[], object]) -> int:
+def spin_and_close(make_nodes: Callable[[], Iterable], make_executor: Callable[[], object],
+                   stop: Optional[threading.Event] = None) -> int:
     """Create the nodes (``make_nodes()`` may yield them one by one), spin them on
-    ``make_executor()`` until Ctrl-C or external shutdown; then close (if the node has
-    ``close()``) and destroy every node created, last first, and ``rclpy.try_shutdown()``."""
+    ``make_executor()`` until ``stop`` is set (SIGINT/SIGTERM: :func:`stop_on_signals`),
+    Ctrl-C or external shutdown; then close (if the node has ``close()``) and destroy every
+    node created, last first, and ``rclpy.try_shutdown()``.
+
+    The context stays valid until every node is closed, so a node's ``close()`` can still
+    publish (the planner's ``aborted`` status of a run cut short) and log."""
+    stop = stop if stop is not None else threading.Event()
     nodes = []
     try:
         for node in make_nodes():
             nodes.append(node)
+            if stop.is_set():
+                break
         executor = make_executor()
         for node in nodes:
             executor.add_node(node)
-        executor.spin()
+        while not stop.is_set() and rclpy.ok():
+            executor.spin_once(timeout_sec=SPIN_PERIOD_S)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        ignore_signals()
         for node in reversed(nodes):
             close = getattr(node, "close", None)
-            if close is not None:
-                close()
+            try:
+                if close is not None:
+                    close()
+            except Exception as exc:  # noqa: BLE001 - the others must still be closed
+                node.get_logger().error(f"close failed: {exc!r}")
             node.destroy_node()
         rclpy.try_shutdown()
     return 0
+
+
+#: Longest time between a stop signal and the executor noticing it [s].
+SPIN_PERIOD_S = 0.1
+
+
+def stop_on_signals() -> threading.Event:
+    """An event set by the first SIGINT or SIGTERM (also when the parent shell ignored
+    SIGINT, as background jobs of a non-interactive shell inherit SIG_IGN). rclpy's own
+    handlers are not installed (``rclpy.init(signal_handler_options=NO)``): they shut the
+    context down at once, so a node stopped mid-run failed to publish its last status and
+    to log ("Failed to publish log message to rosout")."""
+    import signal
+
+    event = threading.Event()
+
+    def handler(signum, frame):
+        event.set()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, handler)
+    return event
+
+
+def ignore_signals() -> None:
+    """Further SIGINT/SIGTERM are ignored while the nodes close (the supervisor SIGKILLs a
+    process that does not stop within its grace period)."""
+    import signal
+
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
 
 
 def restore_sigint() -> None:
@@ -162,10 +200,38 @@ def restore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
-def run(make_node: Callable[[], object], args=None, executor_factory=SingleThreadedExecutor) -> int:
-    """The ros2/demos ``main()``: init, spin, and on Ctrl-C or external shutdown destroy the
-    node (calling its ``close()`` first, if any) and ``rclpy.try_shutdown()``."""
-    restore_sigint()
+def die_with_parent() -> None:
+    """When started by a supervisor (``DEPLOY_PLANNER_SUPERVISED=1``, Linux): get SIGTERM
+    if the supervisor dies, so that no node outlives a SIGKILLed ``deploy-ops up``."""
+    import os
+    import signal
+
+    if os.environ.get("DEPLOY_PLANNER_SUPERVISED") != "1":
+        return
+    try:
+        import ctypes
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+    parent = os.environ.get("DEPLOY_PLANNER_SUPERVISOR_PID")
+    if parent and str(os.getppid()) != parent:  # the supervisor died before prctl
+        os.kill(os.getpid(), signal.SIGTERM)
+
+
+def init_ros(args=None) -> threading.Event:
+    """rclpy.init without rclpy's signal handlers; the stop event of :func:`stop_on_signals`."""
+    from rclpy.signals import SignalHandlerOptions
+
+    stop = stop_on_signals()
+    die_with_parent()
     use_dds_profile()
-    rclpy.init(args=sys.argv if args is None else args)
-    return spin_and_close(lambda: [make_node()], executor_factory)
+    rclpy.init(args=sys.argv if args is None else args, signal_handler_options=SignalHandlerOptions.NO)
+    return stop
+
+
+def run(make_node: Callable[[], object], args=None, executor_factory=SingleThreadedExecutor) -> int:
+    """The ros2/demos ``main()``: init, spin, and on SIGINT/SIGTERM or external shutdown close
+    the node (its ``close()`` first, if any), destroy it and ``rclpy.try_shutdown()``."""
+    stop = init_ros(args)
+    return spin_and_close(lambda: [make_node()], executor_factory, stop)

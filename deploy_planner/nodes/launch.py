@@ -15,8 +15,7 @@ import rclpy
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.parameter import Parameter
 
-from ._common import restore_sigint, spin_and_close
-from .dds import use_dds_profile
+from ._common import init_ros, spin_and_close
 from .evaluator import EvaluatorNode
 from .planner import PlannerNode
 from .recorder import RecorderNode
@@ -35,9 +34,7 @@ def main(argv=None) -> int:
     argv = sys.argv if argv is None else argv
     ros_args = rclpy.utilities.remove_ros_args(argv)
     args = build_parser().parse_args(ros_args[1:])
-    restore_sigint()
-    use_dds_profile()
-    rclpy.init(args=argv)
+    stop = init_ros(argv)
 
     def make_nodes():
         yield PlannerNode()
@@ -47,7 +44,7 @@ def main(argv=None) -> int:
         if not args.no_recorder:
             yield RecorderNode(parameter_overrides=[Parameter("bag_dir", value=args.bag_dir)])
     n_nodes = args.evaluators + 2 + (0 if args.no_recorder else 1)
-    return spin_and_close(make_nodes, lambda: MultiThreadedExecutor(num_threads=max(4, n_nodes + 1)))
+    return spin_and_close(make_nodes, lambda: MultiThreadedExecutor(num_threads=max(4, n_nodes + 1)), stop)
 
 
 if __name__ == "__main__":
