@@ -3,8 +3,8 @@
 * :func:`plot_strategy_fronts`: propellant against duration of single-transfer strategy fronts.
 * :func:`front_figure`: a plan front (propellant [kg] against mission duration [d]) with the
   cheapest, fastest, knee and scheduled plans marked.
-* :func:`timeline_figure`: the dated events of one or more plans (the scheduled plan first) on a
-  UTC date axis, one row per plan.
+* :func:`timeline_figure`: the dated events of one or more plans (the scheduled plan first), one
+  panel per plan, each on its own UTC date axis.
 
 The figure builders return a :class:`matplotlib.figure.Figure` (tests read its artists);
 :func:`save` writes it as a PNG and closes it. Artists that stand for plan content carry a
@@ -29,9 +29,10 @@ COLOURS = {"coast": "0.82", "burn": "tab:red", "drift_wait": "tab:blue", "phasin
            "release": "k", "disposal": "tab:purple"}
 LABELS = {"coast": "coast", "burn": "burn", "drift_wait": "drift wait", "phasing": "phasing",
           "release": "release", "disposal": "disposal"}
-#: a burn is drawn at least this fraction of the time axis wide, so that a thrust arc of
-#: hours stays visible beside drift waits of months; its drawn bar is centred on the burn
-MIN_BURN_FRACTION = 0.004
+#: an event bar is drawn at least this fraction of its panel's time span wide, so that a thrust
+#: arc or a phasing of hours stays visible beside drift waits of months (see ``_drawn_bars``)
+MIN_WIDTH_FRACTION = 0.004
+_ZORDER = {"burn": 3.5, "phasing": 3.0, "disposal": 3.0}
 #: front markers: name -> (marker, colour, size)
 PICK_STYLE = {"cheapest": ("s", "tab:green", 9), "fastest": ("D", "tab:purple", 8),
               "knee": ("^", "tab:orange", 10)}
@@ -94,11 +95,12 @@ def front_figure(plans, picks: dict, selected: int, title: str):
         if pts:
             ax.plot(*zip(*pts), mk, color="tab:blue" if feas else "0.5", ms=4, label=f"{lab} ({len(pts)})",
                     gid=f"plans:{lab}")
+    mixed = " feasible" if len({p.feasible for p in plans}) == 2 else ""  # the picks are among those
     for name, (mk, col, ms) in PICK_STYLE.items():
         k = picks[name]
         p = plans[k]
         ax.plot([p.duration], [p.propellant], mk, ms=ms, mfc=col, mec="k", mew=0.6, ls="none", zorder=3,
-                label=f"{name}: #{k}, {p.propellant:.2f} kg, {p.duration:.2f} d", gid=f"pick:{name}")
+                label=f"{name}{mixed}: #{k}, {p.propellant:.2f} kg, {p.duration:.2f} d", gid=f"pick:{name}")
     p = plans[selected]
     also = [n for n in PICK_STYLE if picks[n] == selected]
     ax.plot([p.duration], [p.propellant], "o", ms=17, mfc="none", mec="k", mew=1.6, ls="none", zorder=4,
@@ -139,14 +141,54 @@ def _label_tiers(releases, x0, px_per_day, fig, renderer, fontsize):
     return out
 
 
-def timeline_figure(rows, title: str, min_burn_fraction: float = MIN_BURN_FRACTION):
+def _drawn_bars(events, min_w):
+    """Bars ``(kind, start jd, drawn width d)`` of the non-release events ``[(event, start jd, end jd)]``
+    (in time order), each at least ``min_w`` wide.
+
+    A run of consecutive short events (none longer than ``min_w``, not broken by a release) is
+    drawn as adjacent bars of ``min_w`` each, in their order, so that a burn and the phasing
+    after it both show. The run keeps its start when it starts the panel or follows a release
+    (a first burn), its end when it precedes a release or ends the panel (the last burn and the
+    phasing before a release), and is centred otherwise; the widening eats into the long
+    events next to it, which are drawn below it.
+    """
+    out, run = [], []
+
+    def flush(before_release_or_end):
+        if not run:
+            return
+        idx, gs, ge = run[0][0], run[0][2], run[-1][3]
+        after_boundary = idx == 0 or events[idx - 1][0].kind == "release"
+        width = min_w * len(run)
+        if after_boundary and not before_release_or_end:
+            x = gs
+        elif before_release_or_end and not after_boundary:
+            x = ge - width
+        else:
+            x = 0.5 * (gs + ge) - 0.5 * width
+        out.extend((kind, x + j * min_w, min_w) for j, (_, kind, _, _) in enumerate(run))
+        run.clear()
+
+    for k, (e, s, t) in enumerate(events):
+        if e.kind == "release":
+            flush(True)
+        elif t - s < min_w:
+            run.append((k, e.kind, s, t))
+        else:
+            flush(False)
+            out.append((e.kind, s, t - s))
+    flush(True)
+    return out
+
+
+def timeline_figure(rows, title: str, min_width_fraction: float = MIN_WIDTH_FRACTION):
     """One panel per plan, each on its own UTC date axis (the plans of a front span from months to
     decades): its events as bars, releases as black ticks labelled with the satellite id (labels
     stacked in tiers, with a dotted leader, where they would overlap).
 
-    ``rows`` is a list of ``(label, Timeline)``, drawn top to bottom. In each panel, burns shorter
-    than ``min_burn_fraction`` of its axis span are drawn that wide, centred on the burn; the
-    legend says so when it happens. The legend lists exactly the event kinds drawn.
+    ``rows`` is a list of ``(label, Timeline)``, drawn top to bottom. In each panel, events shorter
+    than ``min_width_fraction`` of its time span are drawn that wide (``_drawn_bars``); the
+    panel title says so when it happens. The legend lists exactly the event kinds drawn.
     """
     from .astro.epochs import iso_to_jd
 
@@ -157,6 +199,8 @@ def timeline_figure(rows, title: str, min_burn_fraction: float = MIN_BURN_FRACTI
     drawn, widened, panels = set(), [], []
     for r, (label, tl) in enumerate(rows):
         ev = [(e, iso_to_jd(e.start), iso_to_jd(e.end)) for e in tl.events]
+        if not ev:
+            raise ValueError(f"rows[{r}]: the timeline of {label!r} has no events")
         jd0 = min(s for _, s, _ in ev)
         jd1 = max([jd0 + 1e-3] + [t for *_, t in ev])
         span = jd1 - jd0
@@ -164,20 +208,16 @@ def timeline_figure(rows, title: str, min_burn_fraction: float = MIN_BURN_FRACTI
         ax = fig.add_axes([0, 0, 1, 1])  # placed once the label tiers are known
         ax.xaxis_date(timezone.utc)
         ax.set_xlim(x0, x1)
-        min_w = min_burn_fraction * span
+        min_w = min_width_fraction * span
         widened.append(None)
-        releases = []
-        for e, s, t in ev:
-            drawn.add(e.kind)
-            if e.kind == "release":
-                releases.append((s, str(e.satellite_id)))
-                continue
-            w = t - s
-            if e.kind == "burn" and w < min_w:
-                s, w = 0.5 * (s + t) - 0.5 * min_w, min_w
-                widened[-1] = f"burns shorter than {_duration_text(min_w)} drawn {_duration_text(min_w)} wide"
-            ax.barh(0.0, w, left=_num(s), height=_BAR, color=COLOURS.get(e.kind, "k"), linewidth=0,
-                    zorder=3 if e.kind == "burn" else 2, gid=f"{e.kind}:{r}")
+        releases = [(s, str(e.satellite_id)) for e, s, _ in ev if e.kind == "release"]
+        drawn.update(e.kind for e, _, _ in ev)
+        bars = _drawn_bars(ev, min_w)
+        for kind, s, w in bars:
+            ax.barh(0.0, w, left=_num(s), height=_BAR, color=COLOURS.get(kind, "k"), linewidth=0,
+                    zorder=_ZORDER.get(kind, 2.0), gid=f"{kind}:{r}")
+        if any(w == min_w for *_, w in bars):
+            widened[-1] = f"events shorter than {_duration_text(min_w)} drawn {_duration_text(min_w)} wide"
         tiers = _label_tiers(releases, x0, ax_w * fig.dpi / (x1 - x0), fig, renderer, fontsize)
         n_tiers = 1 + max([k for *_, k in tiers] + [-1])
         panels.append((ax, label, tiers, span, _PANEL_HEAD + _TIER * n_tiers + _BAR + _PANEL_FOOT))
@@ -218,8 +258,6 @@ def timeline_figure(rows, title: str, min_burn_fraction: float = MIN_BURN_FRACTI
         if kind not in drawn:
             continue
         text = LABELS[kind]
-        if kind == "burn" and any(widened):
-            text += " (short ones drawn wider: see the panel titles)"
         if kind == "release":
             handles.append(Line2D([], [], color=COLOURS[kind], lw=1.2, label=text + " (label: satellite id)"))
         else:

@@ -47,8 +47,9 @@ def test_front_marks_cheapest_fastest_knee_and_the_scheduled_plan():
         (line,) = artists(fig, f"pick:{name}")
         assert list(line.get_xdata()) == [plans[k].duration] and list(line.get_ydata()) == [plans[k].propellant]
     texts = legend_texts(fig)
-    assert [t.split(":")[0] for t in texts] == ["feasible (3)", "infeasible (1)", "cheapest", "fastest", "knee",
-                                                "scheduled"]
+    assert [t.split(":")[0] for t in texts] == ["feasible (3)", "infeasible (1)", "cheapest feasible",
+                                                "fastest feasible", "knee feasible", "scheduled"]
+    assert texts[2] == "cheapest feasible: #0, 10.00 kg, 100.00 d"
     assert texts[-1] == "scheduled: #2 (fastest)"
     assert fig.get_suptitle() == "m, run r: front"
 
@@ -104,21 +105,30 @@ def test_release_labels_do_not_overlap():
     assert all(axes_box.y0 <= b.y0 and b.y1 <= axes_box.y1 for b in boxes)  # inside its panel
 
 
-def test_short_burns_are_drawn_at_the_minimum_width():
-    p = make_plan([("a", {"transfer_1": 0.05, "drift_wait": 900.0, "transfer_2": 100.0})])
+def test_short_events_are_drawn_at_the_minimum_width_next_to_each_other():
+    """A first burn keeps its start; a last burn and the phasing after it are drawn side by side,
+    ending at the release; a phasing between two releases is centred; long events keep their width."""
+    p = make_plan([("a", {"transfer_1": 0.05, "drift_wait": 900.0, "transfer_2": 0.05, "phasing": 0.1}),
+                   ("b", {"phasing": 0.5}), ("c", {"drift_wait": 99.3})])
     fig = plots.timeline_figure([("p", timeline(p, START))], "t")
-    span = p.duration
-    short, long_ = sorted(artists(fig, "burn:0"), key=lambda r: r.get_width())
-    assert short.get_width() == pytest.approx(plots.MIN_BURN_FRACTION * span)
-    centre = mdates.date2num(datetime(2025, 1, 1, tzinfo=timezone.utc)) + 0.025
-    assert short.get_x() + short.get_width() / 2 == pytest.approx(centre, abs=1e-6)
-    assert long_.get_width() == pytest.approx(100.0)
-    assert "burns shorter than 4.0 d drawn 4.0 d wide" in fig.axes[0].get_title(loc="left")
-    assert any(t.startswith("burn (short ones drawn wider") for t in legend_texts(fig))
-    # no widening needed: no note
+    w = plots.MIN_WIDTH_FRACTION * p.duration
+    t0 = mdates.date2num(datetime(2025, 1, 1, tzinfo=timezone.utc))
+    rel_a = t0 + 900.2
+    first, last = sorted(artists(fig, "burn:0"), key=lambda r: r.get_x())
+    ph_a, ph_b = sorted(artists(fig, "phasing:0"), key=lambda r: r.get_x())
+    assert all(b.get_width() == pytest.approx(w) for b in (first, last, ph_a, ph_b))
+    assert first.get_x() == pytest.approx(t0, abs=1e-6)
+    assert last.get_x() == pytest.approx(rel_a - 2 * w, abs=1e-6)
+    assert ph_a.get_x() == pytest.approx(rel_a - w, abs=1e-6)
+    assert ph_b.get_x() + w / 2 == pytest.approx(rel_a + 0.25, abs=1e-6)
+    assert sorted(b.get_width() for b in artists(fig, "drift_wait:0")) == pytest.approx([99.3, 900.0])
+    assert first.get_zorder() > ph_a.get_zorder() > artists(fig, "drift_wait:0")[0].get_zorder()
+    assert "events shorter than 4.0 d drawn 4.0 d wide" in fig.axes[0].get_title(loc="left")
+    # no widening needed: no note, true widths
     q = make_plan([("a", {"transfer_1": 10.0, "drift_wait": 90.0})])
     fig = plots.timeline_figure([("q", timeline(q, START))], "t")
-    assert "drawn" not in fig.axes[0].get_title(loc="left") and "burn" in legend_texts(fig)
+    assert "drawn" not in fig.axes[0].get_title(loc="left")
+    assert [b.get_width() for b in artists(fig, "burn:0")] == pytest.approx([10.0])
 
 
 def test_save_writes_a_png_titled_like_the_figure(tmp_path):

@@ -95,6 +95,21 @@ def picks(plans) -> dict:
     return {name: choose(plans, name) for name in ("cheapest", "fastest", "knee")}
 
 
+def _order_text(order, max_chars: int = 48) -> str:
+    """The release order as ``a-b-c``; a long one shortened to its ends and its length."""
+    text = "-".join(map(str, order))
+    if len(text) <= max_chars:
+        return text
+
+    def shortened(n):
+        return (f"{'-'.join(map(str, order[:n]))}-...-{'-'.join(map(str, order[len(order) - n:]))} "
+                f"({len(order)} releases)")
+    n = 1
+    while n + 1 < len(order) // 2 and len(shortened(n + 1)) <= max_chars:
+        n += 1
+    return shortened(n)
+
+
 def write_outputs(out: Path, manifest, plans, info, run_id: str, selected: Optional[int] = None):
     """Write ``plan.json``, ``front.png`` and ``timeline.png`` into ``out``.
 
@@ -137,7 +152,7 @@ def _figures(out: Path, manifest, plans, run_id: str, selected: Optional[int] = 
         what = names[0] + (f" ({', '.join(names[1:])})" if len(names) > 1 else "")
         flag = "" if p.feasible else ", INFEASIBLE"
         label = (f"{what}: plan #{k}, {p.propellant:.2f} kg, {p.duration:.1f} d, "
-                 f"order {'-'.join(map(str, p.order))}{flag}")
+                 f"order {_order_text(p.order)}{flag}")
         panels.append((label, timeline(p, manifest.start_epoch, plan_index=k)))
     title = f"{head}: timeline of plan #{selected} (scheduled)"
     plots.save(plots.timeline_figure(panels, title), out / "timeline.png")

@@ -154,3 +154,12 @@ def test_figures_draw_the_scheduled_plan_default_the_knee(tmp_path, monkeypatch)
         assert "selected" in str(e)
     else:
         raise AssertionError("selected=4 outside a front of 4 plans was accepted")
+
+
+def test_long_release_orders_are_shortened_in_panel_titles():
+    from deploy_planner.cli.plan import _order_text
+
+    assert _order_text(["1", "2", "3"]) == "1-2-3"
+    order = [f"{p}.{k}" for p in range(1, 9) for k in range(1, 6)]
+    text = _order_text(order)
+    assert len(text) <= 48 and text.startswith("1.1-1.2-") and text.endswith("-8.5 (40 releases)")
