@@ -3,10 +3,10 @@
 import argparse
 import sys
 
-from . import demo, plan, transfer
+from . import compile as compile_, demo, plan, transfer
 from . import publish, replan, replay, select, up, watch  # ROS verbs import rclpy lazily
 
-VERBS = {"transfer": transfer, "demo": demo, "plan": plan}
+VERBS = {"transfer": transfer, "demo": demo, "plan": plan, "compile": compile_}
 VERBS.update({"up": up, "publish": publish, "watch": watch, "select": select, "replay": replay,
               "replan": replan})
 
