@@ -14,20 +14,20 @@ Public surface::
     load_manifest_yaml(path), load_constraints_yaml(path), load_yaml(path)
     report(exc, topic, raw) -> ErrorReport (the error@2 record of a rejection)
 """
-from .codec import (DOCUMENTS, decode, decode_cancel, decode_constraints, decode_error,
+from .codec import (DOCUMENTS, decode, decode_cancel, decode_constraints, decode_error, decode_eval_problem,
                     decode_eval_request, decode_eval_result, decode_manifest, decode_plan,
                     decode_select, decode_status, decode_timeline, decode_tree, encode, encode_doc)
 from .errors import DecodeError
-from .messages import (Cancel, ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef,
+from .messages import (Cancel, ErrorReport, EvalProblem, EvalRequest, EvalResult, PlanSet, ProblemRef,
                        Selection, Status, TimelineMessage)
 from .status import report, request_id_of
 from .yaml_io import (dump_yaml, load_constraints_yaml, load_manifest_yaml, load_select_yaml,
                       load_yaml, parse_yaml)
 
 __all__ = [
-    "DOCUMENTS", "Cancel", "DecodeError", "ErrorReport", "EvalRequest", "EvalResult", "PlanSet",
+    "DOCUMENTS", "Cancel", "DecodeError", "ErrorReport", "EvalProblem", "EvalRequest", "EvalResult", "PlanSet",
     "ProblemRef", "Selection", "Status", "TimelineMessage", "decode", "decode_cancel",
-    "decode_constraints", "decode_error", "decode_eval_request", "decode_eval_result", "decode_manifest", "decode_plan",
+    "decode_constraints", "decode_error", "decode_eval_problem", "decode_eval_request", "decode_eval_result", "decode_manifest", "decode_plan",
     "decode_select", "decode_status", "decode_timeline", "decode_tree", "dump_yaml", "encode",
     "encode_doc", "load_constraints_yaml", "load_manifest_yaml", "load_select_yaml", "load_yaml",
     "parse_yaml", "report", "request_id_of",

@@ -24,7 +24,7 @@ from . import status as _status
 from . import timeline as _timeline
 from ._tree import MAX_DOCUMENT_CHARS, check_tree, dumps, parse_json
 from .errors import DecodeError
-from .messages import (Cancel, ErrorReport, EvalRequest, EvalResult, PlanSet, Selection, Status,
+from .messages import (Cancel, ErrorReport, EvalProblem, EvalRequest, EvalResult, PlanSet, Selection, Status,
                        TimelineMessage)
 from .schemas import validate
 
@@ -68,6 +68,7 @@ DOCUMENTS: Dict[str, DocumentType] = {d.name: d for d in (
     DocumentType("error", 2, ErrorReport, _status.encode_error, _status.build_error,
                  older={1: _status.build_error_v1}),
     DocumentType("cancel", 1, Cancel, _cancel.encode, _cancel.build),
+    DocumentType("eval_problem", 1, EvalProblem, _evaluation.encode_problem, _evaluation.build_problem),
 )}
 
 _BY_TYPE = {d.type: d for d in DOCUMENTS.values()}
@@ -155,3 +156,4 @@ decode_timeline = _decoder("timeline")
 decode_status = _decoder("status")
 decode_error = _decoder("error")
 decode_cancel = _decoder("cancel")
+decode_eval_problem = _decoder("eval_problem")

@@ -19,7 +19,7 @@ import numpy as np
 
 from ._common import decode_leg, encode_leg
 from .errors import DecodeError
-from .messages import EvalRequest, EvalResult, ProblemRef
+from .messages import EvalProblem, EvalRequest, EvalResult, ProblemRef
 
 REQUEST = "eval_request"
 RESULT = "eval_result"
@@ -147,3 +147,15 @@ def build_result(d: Dict[str, Any]) -> EvalResult:
                      for j, row in enumerate(legs))
     return EvalResult(request_id=d["request_id"], problem=ProblemRef(**d["problem"]),
                       costs=costs, legs=legs, evaluator=d.get("evaluator", ""))
+
+
+PROBLEM_DOC = "eval_problem"
+
+
+def encode_problem(p: EvalProblem) -> Dict[str, Any]:
+    return {"schema": f"{PROBLEM_DOC}@1", "run_id": p.run_id, "manifest": p.manifest,
+            "constraints": p.constraints}
+
+
+def build_problem(d: Dict[str, Any]) -> EvalProblem:
+    return EvalProblem(run_id=d["run_id"], manifest=d["manifest"], constraints=d["constraints"])

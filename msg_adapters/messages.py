@@ -125,3 +125,14 @@ class ErrorReport:
     raw_truncated: bool = False
     node: str = ""
     request_id: Optional[str] = None  # that of the rejected select@2 or cancel@1, if readable
+
+
+@dataclass(frozen=True)
+class EvalProblem:
+    """The input documents of the planner's current run, for evaluators that start after
+    the console that published them has gone (their texts as received, so that their
+    digests match the run id)."""
+
+    run_id: str
+    manifest: str
+    constraints: str

@@ -222,6 +222,15 @@ _ERROR_FIELDS = {
     "raw_truncated": {"type": "boolean"},
     "node": {"type": "string", "maxLength": 128},
 }
+#: eval_problem@1: the texts of the running run's manifest and constraints ("" for none);
+#: each is decoded with its own schema when an evaluator builds the run's problem.
+EVAL_PROBLEM = _obj({
+    **_HEADER,
+    "run_id": ID,
+    "manifest": {"type": "string", "minLength": 1},
+    "constraints": {"type": "string"},
+}, required=("schema", "run_id", "manifest", "constraints"))
+
 _ERROR_REQUIRED = ("schema", "topic", "path", "reason", "raw")
 ERROR_1 = _obj(_ERROR_FIELDS, required=_ERROR_REQUIRED)
 #: error@2: error@1 and the request id of the rejected select@2 or cancel@1 (if readable).
@@ -233,7 +242,7 @@ ERROR = _obj({**_ERROR_FIELDS, "request_id": _nullable(ID)}, required=_ERROR_REQ
 SCHEMAS: Dict[str, Dict[str, Any]] = {
     "manifest": MANIFEST, "constraints": CONSTRAINTS, "eval_request": EVAL_REQUEST,
     "eval_result": EVAL_RESULT, "plan": PLAN, "select": SELECT, "timeline": TIMELINE,
-    "status": STATUS, "error": ERROR, "cancel": CANCEL, "eval_request@1": EVAL_REQUEST_1,
+    "status": STATUS, "error": ERROR, "cancel": CANCEL, "eval_problem": EVAL_PROBLEM, "eval_request@1": EVAL_REQUEST_1,
     "select@1": SELECT_1, "timeline@1": TIMELINE_1, "status@1": STATUS_1, "error@1": ERROR_1,
 }
 

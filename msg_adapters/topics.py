@@ -75,9 +75,13 @@ ERRORS = Topic("/deploy/errors", "error", RELIABLE_DEEP, "all nodes")
 #: Not latched: a cancel must not reach a planner started after it (a new run would die).
 CANCEL = Topic("/deploy/cancel", "cancel", RELIABLE, "console -> planner")
 
+#: Latched by the planner: the running run's documents, for an evaluator (re)started mid-run.
+EVAL_PROBLEM = Topic("/deploy/eval/problem", "eval_problem", LATCHED, "planner -> evaluators")
+
 #: topic name -> Topic, in DESIGN.md order (then the topics added since).
 TOPICS: Dict[str, Topic] = {t.name: t for t in (
-    MANIFEST, CONSTRAINTS, EVAL_REQUEST, EVAL_RESULT, PLAN, SELECT, TIMELINE, STATUS, ERRORS, CANCEL)}
+    MANIFEST, CONSTRAINTS, EVAL_REQUEST, EVAL_RESULT, PLAN, SELECT, TIMELINE, STATUS, ERRORS, CANCEL,
+    EVAL_PROBLEM)}
 
 
 def topic_for_schema(schema_name: str) -> Topic:

@@ -97,6 +97,7 @@ class EvaluatorNode(Node):
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
         self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
                                  qos(T.CONSTRAINTS, INPUT_DEPTH))
+        self.create_subscription(String, T.EVAL_PROBLEM.name, self._on_problem, qos(T.EVAL_PROBLEM))
         self._requests = DirectReader(
             self, String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST, INPUT_DEPTH), self._on_request,
             "evaluator-requests",
@@ -139,6 +140,18 @@ class EvaluatorNode(Node):
 
     def _on_constraints(self, msg: String) -> None:
         self._store(self._constraints, msg.data)
+
+    def _on_problem(self, msg: String) -> None:
+        """The planner's running run (latched): its documents, as if received on their topics
+        (an evaluator started after the console that published them has gone)."""
+        try:
+            doc = msg_adapters.decode_eval_problem(msg.data)
+        except msg_adapters.DecodeError as exc:
+            publish_error(self, self.pub_errors, exc, T.EVAL_PROBLEM.name, msg.data)
+            return
+        self._store(self._constraints, doc.constraints)
+        self._store(self._manifests, doc.manifest)
+        self._jobs.put(("prepare", (digest(doc.manifest), digest(doc.constraints))))
 
     @staticmethod
     def _key(run_id: str):

@@ -103,6 +103,7 @@ class PlannerNode(Node):
         self.pub_status = self.create_publisher(String, T.STATUS.name, qos(T.STATUS))
         self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
         self.pub_request = self.create_publisher(String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST))
+        self.pub_problem = self.create_publisher(String, T.EVAL_PROBLEM.name, qos(T.EVAL_PROBLEM))
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # constraints first: when both are ready the executor takes them in creation order
         self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
@@ -187,10 +188,12 @@ class PlannerNode(Node):
 
     # -- evaluation -----------------------------------------------------------------------
     def _evaluators(self):
-        """Names of the evaluator nodes: the publishers of /deploy/eval/result."""
+        """(name, endpoint GID) of the evaluator nodes: the publishers of /deploy/eval/result.
+        The GID tells a restarted evaluator from the one that died under the same name."""
         if not self.remote_evaluation:
             return []
-        return [info.node_name for info in self.get_publishers_info_by_topic(T.EVAL_RESULT.name)]
+        return [(info.node_name, bytes(info.endpoint_gid))
+                for info in self.get_publishers_info_by_topic(T.EVAL_RESULT.name)]
 
     def _send_request(self, request_id: str, rows) -> None:
         req = msg_adapters.EvalRequest(
@@ -246,6 +249,10 @@ class PlannerNode(Node):
             try:
                 self._run(job)
             except Exception as exc:  # noqa: BLE001 - keep serving; report the run as aborted
+                if self._stop.is_set():  # shutting down: not the input's fault
+                    self.get_logger().info(f"run {job.run_id} stopped by shutdown ({exc!r})")
+                    self._final_status(job, "aborted")
+                    continue
                 self.get_logger().error(f"run {job.run_id} failed: {exc!r}")
                 self._reject(job, "$", f"planning failed: {exc}")
                 self._status(job.run_id, "aborted", 0, 0, 0, None, None)
@@ -262,6 +269,9 @@ class PlannerNode(Node):
     def _run(self, job: Job) -> None:
         self._run_id, self._manifest_id = job.run_id, job.manifest.id
         self.dispatcher.reset()
+        # latched: an evaluator (re)started during the run gets the run's documents from here
+        self.pub_problem.publish(string(msg_adapters.encode(msg_adapters.EvalProblem(
+            run_id=job.run_id, manifest=job.manifest_text, constraints=job.constraints_text or ""))))
         if job.cancel.is_set():
             self._status(job.run_id, "aborted", 0, 0, 0, None, None)
             return
@@ -292,7 +302,9 @@ class PlannerNode(Node):
             plans, info = plan(job.manifest, job.constraints, seed=seed, progress=progress,
                                wrap_problem=self._wrap if self.remote_evaluation else None)
         except remote.DispatchCancelled:
-            self._status(job.run_id, "aborted", 0, 0, 0, None, None)
+            p = state["p"]
+            self._status(job.run_id, "aborted", 0 if p is None else p.generation,
+                         0 if p is None else p.n_evaluations, 0, None, None)
             return
         except ModelError as exc:
             self._reject(job, "$." + exc.field, exc.reason)
@@ -333,7 +345,7 @@ class PlannerNode(Node):
         st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f"deploy_planner/{self.get_name()}",
                               message="running" if running else "idle", hardware_id="")
         values = {"queued": queued, "run_id": running.run_id if running else "",
-                  "evaluators": len(self._evaluators()), "warm_up_s": f"{self.warm_up_s:.3f}",
+                  "evaluators": len({n for n, _ in self._evaluators()}), "warm_up_s": f"{self.warm_up_s:.3f}",
                   **self.counters, **self.dispatcher.stats}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         arr = DiagnosticArray()
@@ -341,8 +353,17 @@ class PlannerNode(Node):
         arr.status = [st]
         self.pub_diag.publish(arr)
 
+    def _final_status(self, job: Job, state: str) -> None:
+        """A terminal status at shutdown, never raising (the middleware may be going away)."""
+        try:
+            self._bind(job)
+            self._status(job.run_id, state, 0, 0, 0, None, None)
+        except Exception as exc:  # noqa: BLE001 - shutting down
+            self.get_logger().warning(f"run {job.run_id}: could not publish its {state} status: {exc!r}")
+
     def close(self) -> None:
-        """Stop the worker (the running run is cancelled at its next generation)."""
+        """Stop the worker (the running run is cancelled at its next generation and ends
+        ``aborted``); queued runs end ``aborted`` too."""
         self._stop.set()
         with self._wake:
             if self._running is not None:
@@ -351,6 +372,11 @@ class PlannerNode(Node):
         self.dispatcher.cancel()
         self._worker.join(timeout=5.0)
         self._results.close()
+        with self._wake:
+            queued = list(self._queue)
+            self._queue.clear()
+        for job in queued:
+            self._final_status(job, "aborted")
 
 
 def main(args=None) -> int:
