@@ -223,7 +223,7 @@ def node_set_demo(args) -> int:
             print(f"run {done['run_id']}: {len(plans)} plans on the front, {done['evaluations']} route "
                   f"evaluations, {t_plan:.1f} s from publishing to the timeline")
             print(timeline_table(tl))
-            write_outputs(out, manifest, plans, None, done["run_id"])
+            write_outputs(out, manifest, plans, None, done["run_id"], selected=tl["plan_index"])
             print(f"wrote {out / 'plan.json'}, {out / 'front.png'}, {out / 'timeline.png'}")
             s.spin_until(lambda: False, 0.5)  # the recorder takes the last messages
             rc = 0
