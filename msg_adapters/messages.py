@@ -99,8 +99,9 @@ class TimelineMessage:
 
 @dataclass(frozen=True)
 class Status:
-    """Progress of a planning run (``state``: queued, running, finished, aborted; idle).
-    ``hypervolume`` and ``eta_s`` [s] are None when unknown."""
+    """Progress of a planning run (``state``: queued, running, cancelling, finished, aborted;
+    idle). ``hypervolume`` and ``eta_s`` [s] are None when unknown; ``request_id``: the
+    cancel@1 this status answers (cancelling, aborted, or finished when it came too late)."""
 
     run_id: str
     state: str
@@ -110,6 +111,7 @@ class Status:
     hypervolume: Optional[float] = None
     eta_s: Optional[float] = None
     node: str = ""
+    request_id: Optional[str] = None
 
 
 @dataclass(frozen=True)

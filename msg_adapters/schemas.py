@@ -191,11 +191,11 @@ TIMELINE_1 = _obj(_TIMELINE_FIELDS, required=_TIMELINE_REQUIRED)
 #: timeline@2: timeline@1 and the request id of the select@2 it answers (if any).
 TIMELINE = _obj({**_TIMELINE_FIELDS, "request_id": _nullable(ID)}, required=_TIMELINE_REQUIRED)
 
-#: status@2 states; status@1 had all but "queued".
-RUN_STATES = ("idle", "queued", "running", "finished", "aborted")
+#: status@2 states; status@1 had all but "queued" and "cancelling".
+RUN_STATES = ("idle", "queued", "running", "cancelling", "finished", "aborted")
 
 
-def _status(states) -> Dict[str, Any]:
+def _status(states, **extra) -> Dict[str, Any]:
     return _obj({
         **_HEADER,
         "run_id": ID,
@@ -206,11 +206,13 @@ def _status(states) -> Dict[str, Any]:
         "front_size": COUNT,
         "hypervolume": {"type": ["number", "null"], "minimum": 0},
         "eta_s": {"type": ["number", "null"], "minimum": 0},
+        **extra,
     }, required=("schema", "run_id", "state", "generation", "evaluations", "front_size"))
 
 
-STATUS_1 = _status(s for s in RUN_STATES if s != "queued")
-STATUS = _status(RUN_STATES)
+STATUS_1 = _status(s for s in RUN_STATES if s not in ("queued", "cancelling"))
+#: status@2: the states queued and cancelling, and the request id of the cancel@1 a status answers.
+STATUS = _status(RUN_STATES, request_id=_nullable(ID))
 
 _ERROR_FIELDS = {
     **_HEADER,

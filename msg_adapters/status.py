@@ -1,7 +1,8 @@
 """status@2 (progress of a planning run) and error@2 (a rejected input).
 
-status@2 adds the state ``queued`` (a manifest accepted, its run id bound, waiting for the
-worker); error@2 adds the optional ``request_id`` of the rejected select@2 or cancel@1, so
+status@2 adds the states ``queued`` (a manifest accepted, its run id bound, waiting for the
+worker) and ``cancelling`` (a cancel@1 reached the running run, which stops at its next
+generation), and the optional ``request_id`` of the cancel@1 a status answers; error@2 adds the optional ``request_id`` of the rejected select@2 or cancel@1, so
 that the console that sent it finds its answer. status@1 and error@1 are still read.
 """
 from __future__ import annotations
@@ -27,13 +28,16 @@ def encode_status(s: Status) -> Dict[str, Any]:
                      "eta_s": s.eta_s})
     if s.node:
         doc["node"] = s.node
+    if s.request_id is not None:
+        doc["request_id"] = s.request_id
     return doc
 
 
 def build_status(d: Dict[str, Any]) -> Status:
     return Status(run_id=d["run_id"], state=d["state"], generation=int(d["generation"]),
                   evaluations=int(d["evaluations"]), front_size=int(d["front_size"]),
-                  hypervolume=d.get("hypervolume"), eta_s=d.get("eta_s"), node=d.get("node", ""))
+                  hypervolume=d.get("hypervolume"), eta_s=d.get("eta_s"), node=d.get("node", ""),
+                  request_id=d.get("request_id"))
 
 
 def encode_error(e: ErrorReport) -> Dict[str, Any]:
@@ -54,7 +58,7 @@ def build_error(d: Dict[str, Any]) -> ErrorReport:
 
 
 def build_status_v1(d: Dict[str, Any]) -> Status:
-    """status@1: the states without ``queued``."""
+    """status@1: no ``queued``, ``cancelling`` or request id."""
     return build_status(d)
 
 

@@ -4,11 +4,11 @@ import argparse
 import sys
 
 from . import compile as compile_, demo, plan, transfer
-from . import publish, replan, replay, select, up, watch  # ROS verbs import rclpy lazily
+from . import cancel, publish, replan, replay, select, up, watch  # ROS verbs import rclpy lazily
 
 VERBS = {"transfer": transfer, "demo": demo, "plan": plan, "compile": compile_}
-VERBS.update({"up": up, "publish": publish, "watch": watch, "select": select, "replay": replay,
-              "replan": replan})
+VERBS.update({"up": up, "publish": publish, "watch": watch, "select": select, "cancel": cancel,
+              "replay": replay, "replan": replan})
 
 
 def build_parser() -> argparse.ArgumentParser:

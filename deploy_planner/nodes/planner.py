@@ -13,8 +13,16 @@ in-process when none answers. Progress goes to /deploy/status, the front to
 Queue policy (parameter ``on_new_manifest``): ``queue`` plans every manifest in
 arrival order; ``cancel_running`` aborts the running run and drops queued jobs
 (each gets a status ``aborted``), so only the newest manifest is planned.
+An accepted manifest is bound at once to the latest constraints received before it
+and gets its run id, announced by a status ``queued``; constraints received later
+apply only to the manifests that follow them (no implicit re-plan: publishing the
+manifest again plans it with the new constraints).
+A cancel@1 on /deploy/cancel (a run id, or ``*``) aborts the running run (its
+optimiser stops at the next generation, a wait for evaluators at once) and removes
+matching queued runs; a run id neither running nor queued is rejected on
+/deploy/errors with the request's id.
 Every accepted manifest ends in exactly one terminal status (``finished`` with a
-plan, or ``aborted``) or in one error@1.
+plan, or ``aborted``) or in one error@2.
 """
 from __future__ import annotations
 
@@ -92,15 +100,17 @@ class PlannerNode(Node):
             self, "evaluator_refresh_s", 0.25, "reuse the graph's list of evaluator nodes for this long "
             "between batches (a re-dispatch always asks the graph again)")
         self.min_chunk = declare(self, "min_chunk", 1, "fewest candidates per evaluator request")
-        self.settle_s = declare(self, "settle_s", 0.2,
-                                "delay between a manifest and its run, for its constraints to arrive")
+        self.settle_s = declare(self, "settle_s", 0.2, "delay between a manifest and the start of its run "
+                                "(its constraints are those received before it)")
         self.status_period_s = declare(self, "status_period_s", 0.1,
                                        "shortest interval between two running status messages")
         self.warm = declare(self, "warm_up", True, "load the route kernels at start, before the first run")
         self.warm_up_s = 0.0
 
         self.pub_plan = self.create_publisher(String, T.PLAN.name, qos(T.PLAN))
-        self.pub_status = self.create_publisher(String, T.STATUS.name, qos(T.STATUS))
+        # deep writer history: the executor's queued statuses of a burst must not push out an
+        # unacknowledged terminal status of the worker (keep-last drops the oldest)
+        self.pub_status = self.create_publisher(String, T.STATUS.name, qos(T.STATUS, INPUT_DEPTH))
         self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
         self.pub_request = self.create_publisher(String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST))
         self.pub_problem = self.create_publisher(String, T.EVAL_PROBLEM.name, qos(T.EVAL_PROBLEM))
@@ -110,6 +120,7 @@ class PlannerNode(Node):
                                  qos(T.CONSTRAINTS, INPUT_DEPTH))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest,
                                  qos(T.MANIFEST, INPUT_DEPTH))
+        self.create_subscription(String, T.CANCEL.name, self._on_cancel, qos(T.CANCEL, INPUT_DEPTH))
         self._results = DirectReader(self, String, T.EVAL_RESULT.name, qos(T.EVAL_RESULT, INPUT_DEPTH),
                                      self._on_result, "planner-results")
         self.create_timer(1.0, self._diagnostics)
@@ -122,6 +133,8 @@ class PlannerNode(Node):
         self._constraints_text = ""
         self._constraints = Constraints()
         self._n_runs = 0
+        self._cancel_requests = {}  # run id -> request id of the cancel@1 that ends it
+        self._last_ended = ("", "")  # (run id, terminal state) of the run that ended last
         self._stop = threading.Event()
         self.dispatcher = remote.Dispatcher(
             self._send_request, self._evaluators, self._local_batch,
@@ -148,20 +161,66 @@ class PlannerNode(Node):
         constraints = self._decode_input(msg_adapters.decode_constraints, msg, T.CONSTRAINTS.name)
         if constraints is None:
             return
-        with self._wake:
+        with self._wake:  # for the manifests that follow; queued and running runs keep theirs
             self._constraints_text, self._constraints = msg.data, constraints
-            last = self._last_started
-            replan = (last is not None and not self._queue and last.constraints_text != msg.data)
         self.counters["constraints"] += 1
-        if replan:  # new constraints for a manifest already planned: plan it again
-            self._enqueue(Job(last.manifest_text, last.manifest, time.monotonic()))
 
     def _on_manifest(self, msg: String) -> None:
         manifest = self._decode_input(msg_adapters.decode_manifest, msg, T.MANIFEST.name)
         if manifest is None:
             return
         self.counters["manifests"] += 1
-        self._enqueue(Job(msg.data, manifest, time.monotonic()))
+        job = Job(msg.data, manifest, time.monotonic())
+        self._bind(job)
+        self._status(job.run_id, "queued", 0, 0, 0, None, None)  # before the worker can start it
+        self._enqueue(job)
+
+    def _on_cancel(self, msg: String) -> None:
+        """Abort the running run and/or remove queued ones (cancel@1); each ends ``aborted``."""
+        try:
+            req = msg_adapters.decode_cancel(msg.data)
+        except msg_adapters.DecodeError as exc:
+            self.counters["rejected"] += 1
+            publish_error(self, self.pub_errors, exc, T.CANCEL.name, msg.data,
+                          request_id=msg_adapters.request_id_of(msg.data))
+            return
+        every = req.run_id == "*"
+        with self._wake:
+            removed = [j for j in self._queue if every or j.run_id == req.run_id]
+            for job in removed:
+                self._queue.remove(job)
+            alive = self._running
+            if alive is not None and alive.run_id == self._last_ended[0]:
+                alive = None  # its terminal status is out; the worker is only tidying up
+            running = alive
+            if running is not None and (every or running.run_id == req.run_id):
+                running.cancel.set()  # the worker reports it aborted
+                self.dispatcher.cancel()
+            else:
+                running = None
+            for job in removed + ([running] if running else []):
+                self._cancel_requests.setdefault(job.run_id, req.request_id)
+            if running is not None:  # under the lock: before the worker's "aborted" (_status)
+                self.pub_status.publish(string(msg_adapters.encode(msg_adapters.Status(
+                    run_id=running.run_id, state="cancelling", generation=0, evaluations=0, front_size=0,
+                    node=self.get_name(), request_id=self._cancel_requests[running.run_id]))))
+            self._wake.notify_all()
+            queued = len(self._queue)
+            current = alive.run_id if alive is not None else None
+        if running is None and not removed:
+            what = "no run is running or queued" if every else f"no running or queued run {req.run_id!r}"
+            publish_error(self, self.pub_errors, msg_adapters.DecodeError(
+                "$.run_id", f"{what} (running: {current or 'none'}; queued: {queued})"),
+                T.CANCEL.name, msg.data, request_id=req.request_id)
+            return
+        self.counters["cancelled"] += len(removed) + (running is not None)
+        self.get_logger().info(f"cancel {req.request_id}: aborting "
+                               f"{[j.run_id for j in ([running] if running else []) + removed]}")
+        # the whole answer at once (the console knows then which runs to wait for): the running
+        # run's "cancelling" (above; its "aborted" follows from the worker), each queued run's "aborted"
+        for job in removed:
+            self._status(job.run_id, "aborted", 0, 0, 0, None, None, ack=False)
+        self.pub_status.wait_for_all_acked(Duration(seconds=2.0))
 
     def _enqueue(self, job: Job) -> None:
         dropped = []
@@ -328,23 +387,28 @@ class PlannerNode(Node):
         self.get_logger().info(f"run {job.run_id}: {len(plans)} plans, {info.n_evaluations} "
                                f"evaluations in {info.wall_time_s:.2f} s")
 
-    def _status(self, run_id, state, generation, evaluations, front_size, hv, eta) -> None:
+    def _status(self, run_id, state, generation, evaluations, front_size, hv, eta, ack=True) -> None:
         if hv is not None and not (hv == hv and hv >= 0.0 and hv != float("inf")):
             hv = None
+        with self._lock:  # the cancel@1 this status answers, if any (kept until the terminal one)
+            rid = self._cancel_requests.pop(run_id, None) if state in ("finished", "aborted") else None
+            if state in ("finished", "aborted"):
+                self._last_ended = (run_id, state)
         st = msg_adapters.Status(run_id=run_id, state=state, generation=int(generation),
                                  evaluations=int(evaluations), front_size=int(front_size),
-                                 hypervolume=hv, eta_s=eta, node=self.get_name())
+                                 hypervolume=hv, eta_s=eta, node=self.get_name(), request_id=rid)
         self.pub_status.publish(string(msg_adapters.encode(st)))
-        if state in ("finished", "aborted"):
+        if ack and state in ("finished", "aborted"):
             self.pub_status.wait_for_all_acked(Duration(seconds=2.0))
 
     # -- diagnostics and shutdown -----------------------------------------------------------
     def _diagnostics(self) -> None:
         with self._lock:
-            queued, running = len(self._queue), self._running
+            queued, running, (last_run, last_state) = len(self._queue), self._running, self._last_ended
         st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f"deploy_planner/{self.get_name()}",
                               message="running" if running else "idle", hardware_id="")
         values = {"queued": queued, "run_id": running.run_id if running else "",
+                  "last_run": last_run, "last_state": last_state,
                   "evaluators": len({n for n, _ in self._evaluators()}), "warm_up_s": f"{self.warm_up_s:.3f}",
                   **self.counters, **self.dispatcher.stats}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]

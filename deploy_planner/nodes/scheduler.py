@@ -2,9 +2,14 @@
 
 On every /deploy/plan it schedules the plan chosen by the ``policy`` parameter
 (``knee``, ``min_propellant`` a.k.a. ``cheapest``, ``min_duration`` a.k.a.
-``fastest``); a /deploy/select (select@1: a policy or a ``plan_index`` into the
+``fastest``); a /deploy/select (select@2: a policy or a ``plan_index`` into the
 front of run ``run_id``, ``*`` meaning the latest run) re-schedules. The timeline
 is :func:`deploy_planner.schedule.timeline` of the chosen plan.
+
+Each selection gets exactly one answer carrying its ``request_id``: the timeline@2
+it produced, or one error@2 on /deploy/errors (no plan yet, unknown run, index past
+the front, invalid document; the request id is read from the raw text when the
+document is invalid). A timeline made on a new plan has no request id.
 """
 from __future__ import annotations
 
@@ -85,6 +90,7 @@ class SchedulerNode(Node):
 
     def _on_select(self, msg: String) -> None:
         try:
+            sel = None
             sel = msg_adapters.decode_select(msg.data)
             ps = self._plans
             if ps is None or not ps.plans:
@@ -96,19 +102,25 @@ class SchedulerNode(Node):
                 raise msg_adapters.DecodeError("$.plan_index", f"{sel.plan_index} is out of range: "
                                                f"the front holds {len(ps.plans)} plans")
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.SELECT.name, msg.data)
+            rid = sel.request_id if sel is not None else msg_adapters.request_id_of(msg.data)
+            publish_error(self, self.pub_errors, exc, T.SELECT.name, msg.data, request_id=rid)
             return
         index = sel.plan_index if sel.plan_index is not None else choose(ps.plans, sel.policy)
-        self._schedule(index)
+        try:
+            self._schedule(index, sel.request_id)
+        except Exception as exc:  # noqa: BLE001 - the selection still gets its one answer
+            publish_error(self, self.pub_errors, msg_adapters.DecodeError("$", f"scheduling failed: {exc!r}"),
+                          T.SELECT.name, msg.data, request_id=sel.request_id)
 
-    def _schedule(self, index: int) -> None:
+    def _schedule(self, index: int, request_id: Optional[str] = None) -> None:
         ps = self._plans
         chosen = ps.plans[index]
         tl = timeline(chosen, start_epoch(chosen, self._manifests.get(ps.manifest_id)), plan_index=index)
-        doc = msg_adapters.encode(msg_adapters.TimelineMessage(run_id=ps.run_id,
-                                                               manifest_id=ps.manifest_id, timeline=tl))
+        doc = msg_adapters.encode(msg_adapters.TimelineMessage(run_id=ps.run_id, manifest_id=ps.manifest_id,
+                                                               timeline=tl, request_id=request_id))
         self.pub_timeline.publish(string(doc))
-        self.get_logger().info(f"run {ps.run_id}: scheduled plan {index} ({len(tl.events)} events)")
+        why = "" if request_id is None else f" for select {request_id}"
+        self.get_logger().info(f"run {ps.run_id}: scheduled plan {index}{why} ({len(tl.events)} events)")
 
 
 def main(args=None) -> int:

@@ -153,7 +153,8 @@ def timelines(draw):
 statuses = st.builds(Status, run_id=ids, state=st.sampled_from(RUN_STATES),
                      generation=st.integers(0, 10 ** 6), evaluations=st.integers(0, 10 ** 12),
                      front_size=st.integers(0, 10 ** 4), hypervolume=st.none() | non_negative,
-                     eta_s=st.none() | non_negative, node=st.just("") | ids)
+                     eta_s=st.none() | non_negative, node=st.just("") | ids,
+                     request_id=st.none() | ids)
 
 error_reports = st.builds(ErrorReport, topic=st.text(max_size=30), path=st.text(max_size=30),
                           reason=st.text(max_size=60), raw=st.text(max_size=200),
