@@ -23,12 +23,18 @@ PROPULSION_KINDS = ("impulsive", "low_thrust")
 
 
 class ModelError(ValueError):
-    """Invalid domain value: ``field`` names what is wrong, ``reason`` why."""
+    """Invalid domain value: ``field`` names what is wrong, ``reason`` why.
 
-    def __init__(self, field_name: str, reason: str):
+    ``document`` names the wire document the field belongs to (``"manifest"`` or
+    ``"constraints"``) when the raiser knows it, e.g. a constraint that is only wrong
+    for a given manifest; None leaves it to the caller.
+    """
+
+    def __init__(self, field_name: str, reason: str, document: Optional[str] = None):
         super().__init__(f"{field_name}: {reason}")
         self.field = field_name
         self.reason = reason
+        self.document = document
 
 
 def _finite(name: str, value) -> float:

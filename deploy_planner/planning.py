@@ -15,6 +15,8 @@ and are decoded with :mod:`msg_adapters` (the same validation as on the wire).
 """
 from __future__ import annotations
 
+import math
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,14 +24,44 @@ from typing import Callable, List, Optional, Tuple
 
 import numpy as np
 
+from .astro.epochs import iso_to_jd
 from .model import Constraints, Manifest, ModelError, Plan
 from .optimise import (BranchAndBoundSettings, MopsoSettings, PacoSettings, Progress,
                        branch_and_bound, mopso, paco)
 from .optimise.encoding import BlockEncoding
+from .routing import legs as _legs
 from .routing.problem import DeploymentProblem, build_plans_and_states
-from .routing.route import RouteModel
+from .routing.route import LEG_VARIABLES, OBJECTIVES, RouteModel, RouteSettings
+from .transfers.phasing import MODELS as PHASING_MODELS
 
 ALGORITHMS = ("mopso", "hybrid", "paco")
+
+# -- limits (docs/optimisers.md "Budgets", docs/wire_formats.md constraints@1) ----------------
+#: Most particles of one MOPSO swarm (also per branch-and-bound level and P-ACO inner swarm).
+MAX_PARTICLES = 10_000
+#: Most generations of one MOPSO swarm or of the P-ACO outer loop.
+MAX_GENERATIONS = 100_000
+#: Most P-ACO ants per generation.
+MAX_ANTS = 10_000
+#: Largest MOPSO repository, and most hypercube divisions per objective.
+MAX_REPOSITORY = 10_000
+MAX_N_DIV = 1_000
+#: Largest branch-and-bound ``max_branches``.
+MAX_BRANCHES = 10_000
+#: Most route evaluations one run may make (an upper bound computed before it starts).
+MAX_EVALUATIONS = 1_000_000
+#: Most complete Lambert revolutions tried per impulsive leg (each adds two solves).
+MAX_LAMBERT_REVS = 20
+#: Most threads for a population's shape-based legs.
+MAX_WORKERS = 256
+#: Longest leg variable in days (coast, launch, times of flight in days): 100 years.
+MAX_LEG_DAYS = 36525.0
+#: Start epochs accepted: from EPOCH_MIN (included) to EPOCH_MAX (excluded), UTC. The Sun,
+#: sidereal-time and eclipse models are series about J2000 meant for epochs near it.
+EPOCH_MIN = "1900-01-01T00:00:00Z"
+EPOCH_MAX = "2200-01-01T00:00:00Z"
+#: Latest epoch a plan may reach (a route ending later cannot be dated and is dropped).
+_LAST_JD = iso_to_jd("9999-12-30T00:00:00Z")
 
 
 @dataclass
@@ -47,6 +79,8 @@ class RunInfo:
     total_dv: list = field(default_factory=list)
     #: leg-model calls during the optimisation (RouteModel.counters; "lambert" = Lambert solves)
     counters: dict = field(default_factory=dict)
+    #: routes of the front dropped because their mission would end after year 9999 (undatable)
+    n_undatable: int = 0
 
 
 def load_scenario(path) -> Tuple[Manifest, Constraints]:
@@ -73,16 +107,25 @@ def _mopso_settings(d: dict, default: MopsoSettings = MopsoSettings()) -> MopsoS
 
 
 def optimiser_settings(opt: dict):
-    """(algorithm, settings object) from the free-form optimiser dict."""
+    """(algorithm, settings object) from the optimiser dict (checked by :func:`check_optimiser`).
+
+    Raises ModelError (``document="constraints"``) naming the field of a bad setting.
+    """
+    check_optimiser(opt)
     algo = str(opt.get("algorithm", "hybrid"))
-    if algo not in ALGORITHMS:
-        raise ModelError("optimiser.algorithm", f"must be one of {ALGORITHMS}, got {algo!r}")
+    try:
+        return algo, _settings(algo, opt)
+    except (TypeError, ValueError) as exc:  # not reached once check_optimiser passed
+        raise ModelError(f"optimiser.{algo}", str(exc), "constraints") from None
+
+
+def _settings(algo: str, opt: dict):
     if algo == "mopso":
-        return algo, _mopso_settings(dict(opt.get("mopso", {})))
+        return _mopso_settings(dict(opt.get("mopso", {})))
     if algo == "hybrid":
         h = dict(opt.get("hybrid", {}))
         base = BranchAndBoundSettings()
-        return algo, BranchAndBoundSettings(
+        return BranchAndBoundSettings(
             r=int(h.get("r", base.r)),
             n_particles=tuple(int(x) for x in h.get("n_particles", base.n_particles)),
             n_generations=tuple(int(x) for x in h.get("n_generations", base.n_generations)),
@@ -92,11 +135,293 @@ def optimiser_settings(opt: dict):
     p = dict(opt.get("paco", {}))
     base = PacoSettings()
     limits = tuple(p.get("limits", (None, None)))
-    return algo, PacoSettings(
+    return PacoSettings(
         n_ants=int(p.get("n_ants", base.n_ants)), n_generations=int(p.get("n_generations", base.n_generations)),
         k=int(p.get("k", base.k)), alpha=float(p.get("alpha", base.alpha)), beta=float(p.get("beta", base.beta)),
         inner=_mopso_settings(p.get("inner", {}), base.inner), limits=limits,
         start_node=p.get("start_node"), warm_start=bool(p.get("warm_start", True)))
+
+
+# -- checking the optimiser settings -----------------------------------------------------------
+# A rule is a tuple: ("int", lo, hi), ("num", lo, hi, lo_open), ("bool",), ("enum", values),
+# ("obj", {key: rule}), ("list", rule, min_items, max_items), ("bounds", lo, hi) (a number or
+# [lower, upper]); ("null", rule) also accepts null. Bounds are inclusive unless lo_open.
+
+def _int(lo, hi):
+    return ("int", lo, hi)
+
+
+def _num(lo, hi=math.inf, lo_open=False):
+    return ("num", lo, hi, lo_open)
+
+
+def _null(rule):
+    return ("null", rule)
+
+
+_BOOL = ("bool",)
+
+_MOPSO = ("obj", {
+    "n_particles": _int(1, MAX_PARTICLES),
+    "n_generations": _int(0, MAX_GENERATIONS),
+    "repository_size": _int(1, MAX_REPOSITORY),
+    "n_div": _int(1, MAX_N_DIV),
+    "inertia": _num(0.0, 10.0),
+    "c1": _num(0.0, 10.0),
+    "c2": _num(0.0, 10.0),
+    "mutation_rate": _num(0.0, 1.0),
+    "max_velocity": _null(_num(0.0, lo_open=True)),
+})
+
+_LEG_BOUNDS = {"a_d": ("bounds", 0.0, 1.0e4), "i_d": ("bounds", 0.0, 180.0),
+               "tof1": ("bounds", 0.0, MAX_LEG_DAYS), "tof2": ("bounds", 0.0, MAX_LEG_DAYS),
+               "sweep": ("bounds", 0.0, 360.0), "coast": ("bounds", 0.0, MAX_LEG_DAYS),
+               "launch": ("bounds", 0.0, MAX_LEG_DAYS)}
+assert set(_LEG_BOUNDS) == set(LEG_VARIABLES)
+
+#: The optimiser object of constraints@1: every key it may hold, and its rule.
+OPTIMISER_RULES = ("obj", {
+    "algorithm": ("enum", ALGORITHMS),
+    "seed": _int(0, 2 ** 53),
+    "mopso": _MOPSO,
+    "hybrid": ("obj", {
+        "r": _int(1, 1000),
+        "n_particles": ("list", _int(1, MAX_PARTICLES), 1, 1000),
+        "n_generations": ("list", _int(0, MAX_GENERATIONS), 1, 1000),
+        "r_perc": _num(0.0),
+        "max_branches": _null(_int(1, MAX_BRANCHES)),
+        "mopso": _MOPSO,
+    }),
+    "paco": ("obj", {
+        "n_ants": _int(1, MAX_ANTS),
+        "n_generations": _int(1, MAX_GENERATIONS),
+        "k": _int(1, 1000),
+        "alpha": _num(0.0, 100.0),
+        "beta": _num(0.0, 100.0),
+        "inner": _MOPSO,
+        "limits": ("list", _null(_num(0.0, lo_open=True)), 2, 2),
+        "start_node": _null(_int(0, 999)),
+        "warm_start": _BOOL,
+    }),
+    "leg_variables": ("obj", _LEG_BOUNDS),
+    "tof_unit": ("enum", ("period", "day")),
+    "exploit_j2": _BOOL,
+    "raan_tol_deg": _num(0.0, 180.0),
+    "phasing": ("obj", {"f_bound": _null(("num", 0.0, 1.0, True)),
+                        "model": _null(("enum", tuple(PHASING_MODELS)))}),
+    "r_min_km": _null(_num(0.0, lo_open=True)),
+    "same_orbit_tol": _num(0.0, 1.0),
+    "start_on_first_orbit": _BOOL,
+    "low_thrust": ("obj", {"fidelity": ("enum", tuple(_legs.LT_FIDELITIES)),
+                           "n_nodes": _int(8, 10_000),
+                           "gravity_loss_pct": _null(_num(0.0, 100.0))}),
+    "workers": _int(1, MAX_WORKERS),
+    "n_release": _null(_int(1, 1000)),
+    "launch_vinf_kms": _num(0.0, 100.0),
+    "allow_hyperbolic": _null(_BOOL),
+    "objective": ("enum", OBJECTIVES),
+    "lambert_max_revs": _int(0, MAX_LAMBERT_REVS),
+})
+
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def field_path(base: str, key) -> str:
+    """``base`` with a key (``.name``, or ``["odd key"]``) or an index (``[3]``) appended."""
+    import json
+
+    if isinstance(key, int):
+        return f"{base}[{key}]"
+    if _IDENT.match(key):
+        return f"{base}.{key}" if base else key
+    return f"{base}[{json.dumps(key)}]"
+
+
+def _fail(path: str, reason: str):
+    raise ModelError(path, reason, "constraints")
+
+
+def _describe(value) -> str:
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return f"{value!r}"
+    if isinstance(value, str):
+        return repr(value[:40])
+    if isinstance(value, (list, tuple)):
+        return "a list"
+    return "an object" if isinstance(value, dict) else type(value).__name__
+
+
+def _is_int(x) -> bool:
+    return isinstance(x, int) and not isinstance(x, bool)
+
+
+def _is_num(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _range_words(lo, hi, lo_open=False) -> str:
+    low = f"> {lo:g}" if lo_open else f">= {lo:g}"
+    return low if hi == math.inf else f"{low} and <= {hi:g}"
+
+
+def _check(path: str, value, rule) -> None:
+    kind = rule[0]
+    if kind == "null":
+        if value is not None:
+            _check(path, value, rule[1])
+        return
+    if kind == "int":
+        lo, hi = rule[1], rule[2]
+        if not _is_int(value) or not lo <= value <= hi:
+            _fail(path, f"must be an integer from {lo} to {hi}, got {_describe(value)}")
+    elif kind == "num":
+        lo, hi, lo_open = rule[1], rule[2], rule[3]
+        ok = _is_num(value) and math.isfinite(value) and (value > lo if lo_open else value >= lo) \
+            and value <= hi
+        if not ok:
+            _fail(path, f"must be a number {_range_words(lo, hi, lo_open)}, got {_describe(value)}")
+    elif kind == "bool":
+        if not isinstance(value, bool):
+            _fail(path, f"must be true or false, got {_describe(value)}")
+    elif kind == "enum":
+        if not isinstance(value, str) or value not in rule[1]:
+            _fail(path, f"must be one of {', '.join(rule[1])}; got {_describe(value)}")
+    elif kind == "list":
+        item, n_min, n_max = rule[1], rule[2], rule[3]
+        count = f"{n_min}" if n_min == n_max else f"{n_min} to {n_max}"
+        if not isinstance(value, (list, tuple)):
+            _fail(path, f"must be a list of {count} items, got {_describe(value)}")
+        if not n_min <= len(value) <= n_max:
+            _fail(path, f"must hold {count} items, got {len(value)}")
+        for k, v in enumerate(value):
+            _check(field_path(path, k), v, item)
+    elif kind == "bounds":
+        lo, hi = rule[1], rule[2]
+        pair = [value, value] if _is_num(value) else value
+        if not isinstance(pair, (list, tuple)) or len(pair) != 2:
+            _fail(path, f"must be [lower, upper] or one number, got {_describe(value)}")
+        for k, v in enumerate(pair):
+            if not (_is_num(v) and math.isfinite(v) and lo <= v <= hi):
+                where = path if pair is not value else field_path(path, k)
+                _fail(where, f"must be a number >= {lo:g} and <= {hi:g}, got {_describe(v)}")
+        if pair[0] > pair[1]:
+            _fail(path, f"lower bound {pair[0]:g} is above the upper bound {pair[1]:g}")
+    elif kind == "obj":
+        if not isinstance(value, dict):
+            _fail(path, f"must be an object, got {_describe(value)}")
+        spec = rule[1]
+        for key in value:
+            if key not in spec:
+                _fail(field_path(path, key), f"unknown field; known: {', '.join(sorted(spec))}")
+        for key, sub in spec.items():
+            if key in value:
+                _check(field_path(path, key), value[key], sub)
+
+
+def check_optimiser(opt: dict) -> None:
+    """Check ``Constraints.optimiser`` without a manifest: every key known, every value of its
+    type and within its range (OPTIMISER_RULES), the settings consistent, and the run's
+    evaluations within MAX_EVALUATIONS where that does not depend on the manifest.
+
+    Raises ModelError(field, reason, "constraints"); ``field`` is e.g.
+    ``optimiser.mopso.n_particles``.
+    """
+    _check("optimiser", opt, OPTIMISER_RULES)
+    algo = opt.get("algorithm", "hybrid")
+    try:
+        settings = _settings(algo, opt)
+        RouteSettings.from_optimiser(opt)
+    except ModelError as exc:
+        raise ModelError(exc.field, exc.reason, "constraints") from None
+    except (TypeError, ValueError) as exc:
+        raise ModelError(f"optimiser.{algo}", str(exc), "constraints") from None
+    n = evaluation_budget(algo, settings, None)
+    if n > MAX_EVALUATIONS:
+        _fail(f"optimiser.{algo}", _budget_words(algo, n))
+
+
+def evaluation_budget(algo: str, settings, n_release: Optional[int]) -> int:
+    """Most route evaluations a run of these settings makes (an upper bound).
+
+    MOPSO: n_particles (n_generations + 1). P-ACO: n_generations n_ants times the inner
+    swarm's. Branch-and-bound: per level j, branches B_j times n_particles_j
+    (n_generations_j + 1), with B_1 = 1 and B_(j+1) at most max_branches and at most the
+    level's evaluations; over ceil(n_release / r) levels, or the first level alone when
+    ``n_release`` is None (no manifest yet).
+    """
+    if algo == "mopso":
+        return settings.n_particles * (settings.n_generations + 1)
+    if algo == "paco":
+        inner = settings.inner
+        return settings.n_generations * settings.n_ants * inner.n_particles * (inner.n_generations + 1)
+    levels = 1 if n_release is None else max(1, math.ceil(n_release / settings.r))
+    total, branches = 0, 1
+    cap = math.inf if settings.max_branches is None else settings.max_branches
+    for j in range(levels):
+        s = settings.for_iteration(j)
+        e = branches * s.n_particles * (s.n_generations + 1)
+        total += e
+        if total > MAX_EVALUATIONS:
+            return total
+        branches = min(cap, e)
+    return int(total)
+
+
+def _budget_words(algo: str, n: int) -> str:
+    what = {"mopso": "n_particles x (n_generations + 1)",
+            "paco": "n_generations x n_ants x inner n_particles x (inner n_generations + 1)",
+            "hybrid": "per level: branches x n_particles x (n_generations + 1)"}[algo]
+    return (f"the run would make up to {n} route evaluations ({what}); the limit is "
+            f"{MAX_EVALUATIONS}")
+
+
+def check_inputs(manifest: Manifest, constraints: Constraints) -> None:
+    """Check what a constraints document can only get wrong for a given manifest, and the
+    manifest's start epoch (EPOCH_MIN <= start < EPOCH_MAX); :func:`plan` calls it first.
+
+    Raises ModelError whose ``document`` says which document is at fault.
+    """
+    jd = manifest.start_jd
+    if not iso_to_jd(EPOCH_MIN) <= jd < iso_to_jd(EPOCH_MAX):
+        raise ModelError("start_epoch", f"must be from {EPOCH_MIN} to before {EPOCH_MAX}, got "
+                         f"{manifest.start_epoch}", "manifest")
+    opt = constraints.optimiser
+    check_optimiser(opt)
+    n = len(manifest.satellites)
+    body = manifest.central_body
+    ad = opt.get("leg_variables", {}).get("a_d")
+    if ad is not None:
+        lo = float(ad if _is_num(ad) else ad[0])
+        if lo * body.du <= body.radius:
+            _fail("optimiser.leg_variables.a_d",
+                  f"lower bound {lo:g} DU ({lo * body.du:.1f} km) is not above the {body.name}'s "
+                  f"surface ({body.radius:.1f} km, {body.radius / body.du:.6g} DU)")
+    n_release = opt.get("n_release")
+    if n_release is not None and n_release > n:
+        _fail("optimiser.n_release", f"must be at most the manifest's {n} satellites, got {n_release}")
+    start = opt.get("paco", {}).get("start_node")
+    if start is not None and start >= n:
+        _fail("optimiser.paco.start_node", f"must be a satellite index from 0 to {n - 1} "
+              f"(the manifest has {n} satellites), got {start}")
+    ids = {s.id for s in manifest.satellites}
+    for sid in constraints.max_release_days:
+        if sid not in ids:
+            _fail(field_path("max_release_days", sid), "no satellite of the manifest has this id")
+    algo = opt.get("algorithm", "hybrid")
+    total = evaluation_budget(algo, _settings(algo, opt), n if n_release is None else n_release)
+    if total > MAX_EVALUATIONS:
+        _fail(f"optimiser.{algo}", _budget_words(algo, total) + f" for {n} satellites")
+
+
+def _document_of(field_name: str) -> str:
+    """Which wire document a domain field path of plan()'s inputs belongs to."""
+    head = re.split(r"[.\[]", field_name, 1)[0]
+    return "constraints" if head in ("optimiser", "max_mission_days", "max_release_days",
+                                     "propellant_budget", "penalty_factor") else "manifest"
 
 
 ProgressCallback = Callable[[Progress], Optional[bool]]
@@ -115,7 +440,13 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     the same objectives.
     """
     constraints = constraints or Constraints()
-    model = RouteModel(manifest, constraints)
+    check_inputs(manifest, constraints)
+    try:
+        model = RouteModel(manifest, constraints)
+    except ModelError as exc:
+        if exc.document is None:
+            exc.document = _document_of(exc.field)
+        raise
     problem = DeploymentProblem(model)
     if wrap_problem is not None:
         problem = wrap_problem(problem)
@@ -153,7 +484,12 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     wall = time.perf_counter() - t0
     counters = dict(model.counters)
     orders, legs = _unique_routes(model, orders, legs)
-    plans, S = build_plans_and_states(model, orders, legs) if len(orders) else ([], None)
+    n_undatable = 0
+    try:
+        plans, S = build_plans_and_states(model, orders, legs) if len(orders) else ([], None)
+    except OverflowError:  # a release epoch after year 9999: drop such routes, build the rest
+        orders, legs, n_undatable = _datable_routes(model, orders, legs)
+        plans, S = build_plans_and_states(model, orders, legs) if len(orders) else ([], None)
     idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
     plans = [plans[q] for q in idx]
     S = S[idx] if plans else None
@@ -161,7 +497,7 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
                    cancelled=bool(cancelled), history=list(history), leg_variables=list(model.free),
                    settings=dict(constraints.optimiser),
                    total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [],
-                   counters=counters)
+                   counters=counters, n_undatable=n_undatable)
     return plans, info
 
 
@@ -169,7 +505,7 @@ def _unique_routes(model: RouteModel, orders, legs):
     """Drop repeated routes: same released satellites in the same order with the same leg
     variables (with n of N, orders that differ only after the n-th satellite are one route)."""
     orders = np.asarray(orders, dtype=np.int64).reshape(-1, model.N)
-    legs = np.asarray(legs, dtype=float).reshape(orders.shape[0], -1)
+    legs = np.asarray(legs, dtype=float).reshape(orders.shape[0], model.N * model.k)
     n, k = model.n_release, model.k
     seen, keep = set(), []
     for q in range(orders.shape[0]):
@@ -180,6 +516,20 @@ def _unique_routes(model: RouteModel, orders, legs):
     return orders[keep], legs[keep]
 
 
+def _datable_routes(model: RouteModel, orders, legs):
+    """(orders, legs, number dropped): the routes whose mission ends by year 9999, when the
+    release epochs can still be written (an extreme vehicle or leg variable can make a route
+    last millennia; such a route is not a plan)."""
+    if not len(orders):
+        return orders, legs, 0
+    S, _ = model.advance(model.initial_state(), orders, legs)
+    end = model.jd0 + model.totals(S)[:, 1]
+    keep = np.isfinite(end) & (end <= _LAST_JD)
+    if keep.all():
+        return orders, legs, 0
+    return orders[keep], legs[keep], int((~keep).sum())
+
+
 def _archive_rows(arch, res):
     """Orders and leg variables of P-ACO's archive (the better front to publish)."""
     if isinstance(arch, dict):
@@ -188,4 +538,6 @@ def _archive_rows(arch, res):
     return np.asarray(orders), np.asarray(legs)
 
 
-__all__ = ["ALGORITHMS", "RunInfo", "load_scenario", "optimiser_settings", "plan"]
+__all__ = ["ALGORITHMS", "EPOCH_MAX", "EPOCH_MIN", "MAX_EVALUATIONS", "OPTIMISER_RULES", "RunInfo",
+           "check_inputs", "check_optimiser", "evaluation_budget", "load_scenario",
+           "optimiser_settings", "plan"]

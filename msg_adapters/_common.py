@@ -2,6 +2,7 @@
 translation, and the orbit, leg and epoch parts that several documents embed."""
 from __future__ import annotations
 
+import re
 from typing import Any, Callable, Dict, Optional
 
 from deploy_planner.astro.bodies import CentralBody
@@ -20,19 +21,40 @@ def build(path: str, ctor: Callable, /, **kwargs):
 
 
 def check_model(path: str, fn: Callable, *args) -> None:
-    """Run a domain check (e.g. ``Orbit.check_above_surface``) translating ModelError."""
+    """Run a domain check (e.g. ``planning.check_optimiser``) translating ModelError."""
     try:
         fn(*args)
     except ModelError as exc:
         raise DecodeError(join_path(path, exc.field), exc.reason) from None
 
 
+#: An epoch on the wire (docs/wire_formats.md, Conventions): RFC 3339 date-time, i.e. date,
+#: time to the second (fraction optional, at most 9 digits) and a UTC offset (Z or +-hh:mm).
+EPOCH_FORMAT = re.compile(r"[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}(\.[0-9]{1,9})?"
+                          r"(Z|[+-][0-9]{2}:[0-9]{2})")
+_EPOCH_WORDS = "must be a date, a time and a UTC offset, e.g. 2026-01-01T00:00:00Z or 2026-01-01T02:00:00+02:00"
+
+
 def epoch_jd(path: str, text: str) -> float:
-    """Julian date of a UTC ISO-8601 epoch string, DecodeError at ``path`` if it is not one."""
+    """Julian date of an epoch string (EPOCH_FORMAT), DecodeError at ``path`` if it is not one."""
+    if not isinstance(text, str) or EPOCH_FORMAT.fullmatch(text) is None:
+        raise DecodeError(path, f"{_EPOCH_WORDS}; got {str(text)[:48]!r}")
     try:
         return iso_to_jd(text)
-    except (TypeError, ValueError, OverflowError) as exc:
-        raise DecodeError(path, f"not a UTC ISO-8601 epoch: {exc}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise DecodeError(path, f"{text!r} is not a valid date and time (month, day, hour, minute, "
+                          "second or offset out of range)") from None
+
+
+def start_epoch_jd(path: str, text: str) -> float:
+    """Julian date of a mission's start epoch: :func:`epoch_jd`, and within
+    ``planning.EPOCH_MIN`` (included) .. ``planning.EPOCH_MAX`` (excluded)."""
+    from deploy_planner.planning import EPOCH_MAX, EPOCH_MIN
+
+    jd = epoch_jd(path, text)
+    if not iso_to_jd(EPOCH_MIN) <= jd < iso_to_jd(EPOCH_MAX):
+        raise DecodeError(path, f"must be from {EPOCH_MIN} to before {EPOCH_MAX}, got {text!r}")
+    return jd
 
 
 # -- orbit -------------------------------------------------------------------------------

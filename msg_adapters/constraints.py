@@ -1,7 +1,10 @@
 """constraints@1 <-> :class:`deploy_planner.model.Constraints`.
 
-``optimiser`` is a free-form JSON object (the optimiser's own settings); like
-every document it may hold only finite numbers and at most 32 levels of nesting.
+``optimiser`` holds the optimiser's and the route model's settings; its keys, types,
+ranges and budget limits are checked by :func:`deploy_planner.planning.check_optimiser`
+(the domain's rules, ``planning.OPTIMISER_RULES``), reported at ``$.optimiser....``.
+What depends on the manifest (e.g. ``a_d`` bounds above the central body's surface) is
+checked when a run starts (``planning.check_inputs``).
 """
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ from typing import Any, Dict
 
 from deploy_planner.model import Constraints
 
-from ._common import build, omit_none
+from ._common import build, check_model, omit_none
 
 NAME = "constraints"
 VERSION = 1
@@ -30,4 +33,8 @@ def encode(c: Constraints) -> Dict[str, Any]:
 def build_constraints(d: Dict[str, Any]) -> Constraints:
     kw = {k: d[k] for k in ("max_mission_days", "max_release_days", "propellant_budget",
                             "penalty_factor", "optimiser") if d.get(k) is not None}
-    return build("$", Constraints, **kw)
+    constraints = build("$", Constraints, **kw)
+    from deploy_planner.planning import check_optimiser  # the routing modules: loaded on first use
+
+    check_model("$", check_optimiser, constraints.optimiser)
+    return constraints

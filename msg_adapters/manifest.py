@@ -1,8 +1,9 @@
 """manifest@1 <-> :class:`deploy_planner.model.Manifest`.
 
 Besides the schema: satellite ids unique, every orbit's periapsis above the
-central body's surface, the start epoch a UTC ISO-8601 string (all checked by
-the domain constructors, reported with the full JSON path), and, when
+central body's surface (both checked by the domain constructors, reported with the
+full JSON path), the start epoch a date, time and UTC offset from 1900 to before
+2200 (``_common.start_epoch_jd``), and, when
 ``vehicle.payload_capacity`` [kg] is stated, the satellites' total mass within it.
 """
 from __future__ import annotations
@@ -12,7 +13,7 @@ from typing import Any, Dict
 
 from deploy_planner.model import Manifest, Satellite, Vehicle
 
-from ._common import build, decode_orbit, encode_orbit, omit_none
+from ._common import build, decode_orbit, encode_orbit, omit_none, start_epoch_jd
 from .errors import DecodeError
 
 NAME = "manifest"
@@ -44,6 +45,7 @@ def encode(m: Manifest) -> Dict[str, Any]:
 
 
 def build_manifest(d: Dict[str, Any]) -> Manifest:
+    start_epoch_jd("$.start_epoch", d["start_epoch"])
     vd = d["vehicle"]
     vkw = dict(dry_mass=vd["dry_mass"], propellant=vd["propellant"], isp=vd["isp"],
                thrust=vd.get("thrust", 0.0), n_thrusters=int(vd.get("n_thrusters", 1)),

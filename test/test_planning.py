@@ -123,3 +123,111 @@ def test_total_dv_is_that_of_each_plan_route(monkeypatch):
         each.append((float(T[0]), float(T[1]), float(S[0, model.layout.DV])))
     each.sort(key=lambda e: (e[0], e[1]))
     assert [(p.propellant, p.duration, dv) for p, dv in zip(plans, info.total_dv)] == each
+
+
+# -- checks of the inputs (planning.check_optimiser / check_inputs) ----------------------------
+
+from deploy_planner import planning  # noqa: E402
+from deploy_planner.model import ModelError  # noqa: E402
+
+
+def _mopso(**opt):
+    return Constraints(optimiser={"algorithm": "mopso", "leg_variables": FIXED,
+                                  "mopso": {"n_particles": 4, "n_generations": 1}, **opt})
+
+
+def _model_error(man, cons):
+    with pytest.raises(ModelError) as err:
+        plan(man, cons, seed=0)
+    return err.value
+
+
+@pytest.mark.parametrize("body, a_d", [("earth", [0.5, 0.9]), ("earth", [1.0, 1.3]), ("sun", 0.004)])
+def test_a_d_below_the_surface_names_the_constraint(body, a_d):
+    """Wrong only with this manifest's body: a ModelError of the constraints document, in words
+    (it was numpy's 'cannot reshape array of size 0' from an empty front)."""
+    man = dataclasses.replace(leo_manifest(3), body=body)
+    if body == "sun":  # 1 DU = 1 AU: orbits of about 1 AU, the Sun's radius is 0.00465 AU
+        sats = tuple(dataclasses.replace(s, orbit=dataclasses.replace(s.orbit, a=1.0 + 0.1 * k))
+                     for k, s in enumerate(man.satellites))
+        man = dataclasses.replace(man, satellites=sats, start_orbit=dataclasses.replace(man.start_orbit, a=0.9))
+    err = _model_error(man, _mopso(leg_variables={**FIXED, "a_d": a_d}))
+    assert (err.field, err.document) == ("optimiser.leg_variables.a_d", "constraints")
+    assert f"not above the {body}'s surface" in err.reason
+
+
+def test_a_d_just_above_the_surface_plans():
+    plans, _ = plan(leo_manifest(3), _mopso(leg_variables={**FIXED, "a_d": [1.001, 1.2]}), seed=0)
+    assert plans
+
+
+@pytest.mark.parametrize("opt, field, words", [
+    ({"n_release": 4}, "optimiser.n_release", "at most the manifest's 3 satellites"),
+    ({"algorithm": "paco", "paco": {"start_node": 3}}, "optimiser.paco.start_node",
+     "from 0 to 2 (the manifest has 3 satellites), got 3"),
+    ({"algorithm": "hybrid", "hybrid": {"r": 1, "n_particles": [100, 100], "n_generations": [99, 99],
+                                        "max_branches": None}},
+     "optimiser.hybrid", "for 3 satellites"),
+])
+def test_constraints_wrong_for_this_manifest(opt, field, words):
+    err = _model_error(leo_manifest(3), _mopso(**opt))
+    assert (err.field, err.document) == (field, "constraints") and words in err.reason, err.reason
+
+
+def test_release_limit_of_an_unknown_satellite_is_quoted():
+    cons = dataclasses.replace(_mopso(), max_release_days={"no such": 10.0})
+    err = _model_error(leo_manifest(3), cons)
+    assert (err.field, err.document) == ('max_release_days["no such"]', "constraints")
+
+
+def test_route_model_errors_say_which_document():
+    err = _model_error(leo_manifest(3, propulsion="low_thrust"), _mopso(launch_vinf_kms=1.0))
+    assert (err.field, err.document) == ("optimiser.launch_vinf_kms", "constraints")
+    err = _model_error(dataclasses.replace(leo_manifest(3), strategy="zzz"), _mopso())
+    assert (err.field, err.document) == ("strategy", "manifest")
+
+
+@pytest.mark.parametrize("epoch", ["1899-12-31T23:59:59Z", "2200-01-01T00:00:00Z", "9999-12-31T00:00:00Z"])
+def test_start_epoch_out_of_range_in_the_domain(epoch):
+    err = _model_error(dataclasses.replace(leo_manifest(3), start_epoch=epoch), _mopso())
+    assert (err.field, err.document) == ("start_epoch", "manifest")
+
+
+def test_settings_built_in_python_are_checked_too():
+    with pytest.raises(ModelError) as err:
+        optimiser_settings({"algorithm": "mopso", "mopso": {"n_particles": 2.5}})
+    assert (err.value.field, err.value.document) == ("optimiser.mopso.n_particles", "constraints")
+    assert err.value.reason == "must be an integer from 1 to 10000, got 2.5"
+
+
+def test_evaluation_budget_formulas():
+    algo, s = optimiser_settings({"algorithm": "mopso", "mopso": {"n_particles": 7, "n_generations": 4}})
+    assert planning.evaluation_budget(algo, s, None) == 35
+    algo, s = optimiser_settings({"algorithm": "paco", "paco": {
+        "n_ants": 3, "n_generations": 2, "inner": {"n_particles": 4, "n_generations": 1}}})
+    assert planning.evaluation_budget(algo, s, 5) == 2 * 3 * 4 * 2
+    algo, s = optimiser_settings({"algorithm": "hybrid", "hybrid": {
+        "r": 2, "n_particles": [3, 2], "n_generations": [1, 0], "max_branches": 4}})
+    # levels: 1 x 3 x 2 = 6; then min(4, 6) = 4 branches x 2 x 1 = 8, twice (last entry reused)
+    assert planning.evaluation_budget(algo, s, 6) == 6 + 8 + 8
+    assert planning.evaluation_budget(algo, s, None) == 6
+
+
+def test_an_empty_front_is_an_empty_result():
+    """Every candidate fails (transfer arcs must stay above 10^9 km): no plans, no exception
+    (was numpy's 'cannot reshape array of size 0')."""
+    plans, info = plan(leo_manifest(3), _mopso(r_min_km=1e9), seed=0)
+    assert plans == [] and info.n_evaluations == 8
+
+
+def test_routes_that_cannot_be_dated_are_dropped():
+    """A low-thrust vehicle of 1 nN: its routes would end after year 9999 (was 'date value out
+    of range' from the epoch formatting); they are dropped and counted."""
+    man = leo_manifest(3, propulsion="low_thrust")
+    man = dataclasses.replace(man, vehicle=dataclasses.replace(man.vehicle, thrust=1e-9))
+    cons = Constraints(optimiser={"algorithm": "mopso", "leg_variables": {"a_d": [1.1, 1.2]},
+                                  "low_thrust": {"fidelity": "analytical"},
+                                  "mopso": {"n_particles": 4, "n_generations": 1}})
+    plans, info = plan(man, cons, seed=0)
+    assert info.n_undatable > 0
+    assert all(p.releases[-1].epoch < "9999" for p in plans)

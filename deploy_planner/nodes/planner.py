@@ -319,9 +319,12 @@ class PlannerNode(Node):
                 with self._lock:
                     self._running = None
 
-    def _reject(self, job: Job, path: str, reason: str) -> None:
-        topic = T.CONSTRAINTS.name if path.startswith(("$.optimiser", "$.max_", "$.propellant",
-                                                        "$.penalty")) else T.MANIFEST.name
+    def _reject(self, job: Job, path: str, reason: str, document: Optional[str] = None) -> None:
+        """One error@1 on the input ``document`` ("manifest" or "constraints"; None: by ``path``)."""
+        if document is None:
+            document = "constraints" if path.startswith(("$.optimiser", "$.max_", "$.propellant",
+                                                         "$.penalty")) else "manifest"
+        topic = T.CONSTRAINTS.name if document == "constraints" else T.MANIFEST.name
         raw = job.constraints_text if topic == T.CONSTRAINTS.name else job.manifest_text
         publish_error(self, self.pub_errors, msg_adapters.DecodeError(path, reason), topic, raw)
 
@@ -365,8 +368,8 @@ class PlannerNode(Node):
             self._status(job.run_id, "aborted", 0 if p is None else p.generation,
                          0 if p is None else p.n_evaluations, 0, None, None)
             return
-        except ModelError as exc:
-            self._reject(job, "$." + exc.field, exc.reason)
+        except ModelError as exc:  # e.g. a constraint wrong for this manifest (planning.check_inputs)
+            self._reject(job, "$." + exc.field, exc.reason, exc.document)
             self._status(job.run_id, "aborted", 0, 0, 0, None, None)
             return
         p = state["p"]

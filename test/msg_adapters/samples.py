@@ -31,8 +31,9 @@ _SAMPLES = {
     "constraints": {
         "schema": "constraints@1", "max_mission_days": 365.0,
         "max_release_days": {"sat-1": 100.0, "sat 2": 200.0}, "propellant_budget": 180.0,
-        "penalty_factor": 1000.0, "optimiser": {"name": "mopso", "swarm": 40, "seed": 7,
-                                                "weights": [0.4, 0.6], "archive": {"size": 100}},
+        "penalty_factor": 1000.0, "optimiser": {
+            "algorithm": "mopso", "seed": 7, "mopso": {"n_particles": 40, "n_generations": 200},
+            "leg_variables": {"a_d": [1.1, 1.2], "i_d": 97.5}, "low_thrust": {"fidelity": "analytical"}},
     },
     "eval_request": {"schema": "eval_request@1", "request_id": "req-7", "problem": _PROBLEM,
                      "candidates": [[0.1, 0.2, 3.0], [0.5, 0.6, 1.0]], "want_legs": True},

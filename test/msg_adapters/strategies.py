@@ -65,12 +65,38 @@ json_values = st.recursive(json_scalars, lambda kids: st.lists(kids, max_size=4)
 json_objects = st.dictionaries(st.text(max_size=6), json_values, max_size=4)
 
 
+_swarms = st.fixed_dictionaries({}, optional={
+    "n_particles": st.integers(1, 50), "n_generations": st.integers(0, 50),
+    "repository_size": st.integers(1, 10000), "n_div": st.integers(1, 1000),
+    "inertia": st.floats(0.0, 10.0), "mutation_rate": st.floats(0.0, 1.0),
+    "max_velocity": st.none() | st.floats(1e-6, 10.0)})
+_bounds = st.floats(1.05, 5.0) | st.tuples(st.floats(1.05, 2.0), st.floats(2.0, 5.0)).map(list)
+#: valid optimiser settings (planning.OPTIMISER_RULES), budgets within planning.MAX_EVALUATIONS
+optimisers = st.fixed_dictionaries({}, optional={
+    "algorithm": st.sampled_from(["mopso", "hybrid", "paco"]), "seed": st.integers(0, 2 ** 53),
+    "mopso": _swarms,
+    "hybrid": st.fixed_dictionaries({}, optional={
+        "r": st.integers(1, 6), "n_particles": st.lists(st.integers(1, 20), min_size=1, max_size=3),
+        "n_generations": st.lists(st.integers(0, 20), min_size=1, max_size=3),
+        "r_perc": st.floats(0.0, 1.0), "max_branches": st.none() | st.integers(1, 64)}),
+    "paco": st.fixed_dictionaries({}, optional={
+        "n_ants": st.integers(1, 10), "n_generations": st.integers(1, 10), "k": st.integers(1, 10),
+        "inner": st.fixed_dictionaries({"n_particles": st.integers(1, 10),
+                                        "n_generations": st.integers(0, 10)}),
+        "limits": st.lists(st.none() | positive, min_size=2, max_size=2), "warm_start": st.booleans()}),
+    "leg_variables": st.fixed_dictionaries({}, optional={"a_d": _bounds, "i_d": st.floats(0.0, 180.0)}),
+    "tof_unit": st.sampled_from(["period", "day"]), "exploit_j2": st.booleans(),
+    "low_thrust": st.fixed_dictionaries({}, optional={
+        "fidelity": st.sampled_from(["shape_based", "analytical"]), "n_nodes": st.integers(8, 200)}),
+    "workers": st.integers(1, 8), "n_release": st.none() | st.integers(1, 6)})
+
+
 @st.composite
 def constraints(draw):
     return Constraints(max_mission_days=draw(st.none() | positive),
                        max_release_days=draw(st.dictionaries(ids, positive, max_size=4)),
                        propellant_budget=draw(st.none() | positive),
-                       penalty_factor=draw(positive), optimiser=draw(json_objects))
+                       penalty_factor=draw(positive), optimiser=draw(optimisers))
 
 
 @st.composite

@@ -182,8 +182,8 @@ def test_non_finite_numbers(literal):
 
 def test_non_finite_in_free_form_and_matrix():
     doc = sample("constraints")
-    doc["optimiser"]["weights"][1] = float("nan")
-    _raises(json.dumps(doc), "$.optimiser.weights[1]", "not finite")
+    doc["optimiser"]["leg_variables"]["a_d"][1] = float("nan")
+    _raises(json.dumps(doc), "$.optimiser.leg_variables.a_d[1]", "not finite")
     doc = sample("eval_request")
     doc["candidates"][1][0] = float("inf")
     _raises(json.dumps(doc), "$.candidates[1][0]", "not finite")
@@ -308,10 +308,10 @@ def test_duplicate_json_keys():
 def test_bad_epoch():
     doc = sample("manifest")
     doc["start_epoch"] = "next tuesday"
-    _raises(doc, "$.start_epoch", "ISO-8601")
+    _raises(doc, "$.start_epoch", "a date, a time and a UTC offset")
     doc = sample("timeline")
     doc["events"][1]["end"] = "2026-13-01T00:00:00Z"
-    _raises(doc, "$.events[1].end", "ISO-8601")
+    _raises(doc, "$.events[1].end", "not a valid date and time")
 
 
 # -- cross-field checks of the other documents -------------------------------------------

@@ -80,6 +80,39 @@ def _still_plans(probe, manifest_id, timeout_s=60):
 
 
 @pytest.mark.timeout(120)
+def test_bad_optimiser_settings_are_errors_of_the_constraints(nodes, probe):
+    """Issue 13: a bad optimiser setting comes back on /deploy/errors as an error of
+    /deploy/constraints naming the field, in words, when the document arrives; a setting valid
+    alone but wrong for the manifest (a_d bounds below the Earth's surface; was '$: planning
+    failed: cannot reshape array of size 0 ...') when the run starts; the planner keeps planning."""
+    _start_planner(nodes, probe, remote_evaluation=False)
+    errors = lambda: probe.docs(T.ERRORS.name)  # noqa: E731
+    m, c = scenario(4, 1, manifest_id="bad-optimiser")
+    cdoc = json.loads(msg_adapters.encode(c))
+    for value, got in ((-5, "-5"), (2.5, "2.5"), ("abc", "'abc'")):
+        cdoc["optimiser"]["mopso"]["n_particles"] = value
+        probe.publish(T.CONSTRAINTS, json.dumps(cdoc))
+    probe.spin_until(lambda: len(errors()) >= 3, 30, "three errors of the constraints")
+    assert [(e["topic"], e["path"], e["reason"]) for e in errors()] == [
+        (T.CONSTRAINTS.name, "$.optimiser.mopso.n_particles", f"must be an integer from 1 to 10000, got {got}")
+        for got in ("-5", "2.5", "'abc'")]
+    cdoc["optimiser"]["mopso"]["n_particles"] = 4
+    cdoc["optimiser"]["leg_variables"]["a_d"] = [0.5, 0.9]
+    ctext = json.dumps(cdoc)
+    probe.publish(T.CONSTRAINTS, ctext)
+    probe.publish(T.MANIFEST, msg_adapters.encode(m))
+    probe.spin_until(lambda: len(errors()) >= 4, 60, "the error of the run")
+    e = errors()[3]
+    assert (e["topic"], e["path"], e["raw"]) == (T.CONSTRAINTS.name, "$.optimiser.leg_variables.a_d", ctext)
+    assert e["reason"].startswith("lower bound 0.5 DU (3189.1 km) is not above the earth's surface")
+    probe.spin_until(lambda: any(d["state"] == "aborted" for d in probe.docs(T.STATUS.name)), 30,
+                     "the run aborted")
+    assert not any(d["manifest_id"] == "bad-optimiser" for d in probe.docs(T.PLAN.name))
+    _still_plans(probe, "after-bad-optimiser")
+    assert len(errors()) == 4
+
+
+@pytest.mark.timeout(120)
 def test_hostile_documents_each_get_one_error(nodes, probe):
     _check_hostile(nodes, probe, 200)
 
