@@ -122,3 +122,18 @@ def probe(domain_id, nodes):
     p = Probe(domain_id)
     yield p
     p.close()
+
+
+@pytest.fixture
+def up(ros_env, tmp_path):
+    """``up(*args)`` starts ``deploy-ops up *args`` (helpers.Up); killed at teardown."""
+    started = []
+
+    def start(*args):
+        from .helpers import Up
+
+        started.append(Up(ros_env, tmp_path, *args))
+        return started[-1]
+    yield start
+    for u in started:
+        u.stop(signal.SIGKILL if u.proc.poll() is None else signal.SIGINT, timeout_s=5.0)

@@ -1,11 +1,19 @@
-"""Scenario documents for the node tests (small optimiser budgets)."""
+"""Scenario documents for the node tests (small optimiser budgets); the node set as a user
+starts it (``deploy-ops up``)."""
 import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
 from dataclasses import replace
 
 import msg_adapters
 from deploy_planner.planning import load_scenario, plan
 
 SCENARIO = "scenarios/seed000_4_4_1_leo6.yaml"
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def scenario(n_particles=20, n_generations=30, manifest_id=None, seed=None):
@@ -29,3 +37,39 @@ def local_front(manifest, constraints, seed=0):
     plans, _ = plan(manifest, constraints, seed=seed)
     doc = json.loads(msg_adapters.encode(msg_adapters.PlanSet("x", manifest.id, plans, manifest.body)))
     return doc["plans"]
+
+
+class Up:
+    """``deploy-ops up`` as a subprocess, its output (its children's too) in a file."""
+
+    def __init__(self, env, tmp_path, *args):
+        self.out_path = tmp_path / "up.log"
+        self.out = open(self.out_path, "wb")  # noqa: SIM115 - closed in stop()
+        self.proc = subprocess.Popen([sys.executable, "-m", "deploy_planner.cli", "up", *args], env=env,
+                                     cwd=ROOT, stdout=self.out, stderr=subprocess.STDOUT, start_new_session=True)
+
+    def log(self) -> str:
+        return self.out_path.read_text(errors="replace")
+
+    def pid(self, label: str) -> int:
+        """The pid of ``label``'s latest start."""
+        found = re.findall(rf"(?:started|restarted) {label} \((?:restart \d+, )?pid (\d+)\)", self.log())
+        assert found, f"{label} not started:\n{self.log()}"
+        return int(found[-1])
+
+    def wait_log(self, pattern: str, timeout_s: float) -> None:
+        deadline = time.monotonic() + timeout_s
+        while not re.search(pattern, self.log()):
+            assert time.monotonic() < deadline, f"no {pattern!r} in the output:\n{self.log()}"
+            time.sleep(0.1)
+
+    def stop(self, sig=signal.SIGINT, timeout_s: float = 40.0) -> int:
+        if self.proc.poll() is None:
+            self.proc.send_signal(sig)
+            try:
+                self.proc.wait(timeout=timeout_s)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=10)
+        self.out.close()
+        return self.proc.returncode

@@ -3,9 +3,6 @@ again while the others keep serving; SIGINT/SIGTERM stop it cleanly at any momen
 import os
 import re
 import signal
-import subprocess
-import sys
-import time
 
 import pytest
 
@@ -13,56 +10,7 @@ from msg_adapters import topics as T
 
 from .helpers import local_front, scenario, texts
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SHUTDOWN_NOISE = ("Traceback", "Exception in thread", "Failed to publish log message", "rejected message")
-
-
-class Up:
-    """``deploy-ops up`` as a subprocess, its output (its children's too) in a file."""
-
-    def __init__(self, env, tmp_path, *args):
-        self.out_path = tmp_path / "up.log"
-        self.out = open(self.out_path, "wb")  # noqa: SIM115 - closed in stop()
-        self.proc = subprocess.Popen([sys.executable, "-m", "deploy_planner.cli", "up", *args], env=env,
-                                     cwd=ROOT, stdout=self.out, stderr=subprocess.STDOUT, start_new_session=True)
-
-    def log(self) -> str:
-        return self.out_path.read_text(errors="replace")
-
-    def pid(self, label: str) -> int:
-        """The pid of ``label``'s latest start."""
-        found = re.findall(rf"(?:started|restarted) {label} \((?:restart \d+, )?pid (\d+)\)", self.log())
-        assert found, f"{label} not started:\n{self.log()}"
-        return int(found[-1])
-
-    def wait_log(self, pattern: str, timeout_s: float) -> None:
-        deadline = time.monotonic() + timeout_s
-        while not re.search(pattern, self.log()):
-            assert time.monotonic() < deadline, f"no {pattern!r} in the output:\n{self.log()}"
-            time.sleep(0.1)
-
-    def stop(self, sig=signal.SIGINT, timeout_s: float = 40.0) -> int:
-        if self.proc.poll() is None:
-            self.proc.send_signal(sig)
-            try:
-                self.proc.wait(timeout=timeout_s)
-            except subprocess.TimeoutExpired:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-                self.proc.wait(timeout=10)
-        self.out.close()
-        return self.proc.returncode
-
-
-@pytest.fixture
-def up(ros_env, tmp_path):
-    started = []
-
-    def start(*args):
-        started.append(Up(ros_env, tmp_path, *args))
-        return started[-1]
-    yield start
-    for u in started:
-        u.stop(signal.SIGKILL if u.proc.poll() is None else signal.SIGINT, timeout_s=5.0)
 
 
 def _publish(probe, manifest, constraints):

@@ -1,0 +1,31 @@
+"""The soak (test/nodes/soak.py): the supervised node set under valid and hostile input, selects,
+cancels and random SIGKILLs. A short version runs in make test; make validate runs the long one
+and prints the figures that docs/operations.md quotes."""
+import json
+
+import pytest
+
+from .soak import run_soak
+
+
+def _check(fig):
+    print("\nsoak figures: " + json.dumps(fig.as_dict(), indent=1, default=str))
+    assert fig.valid_manifests
+    wrong = {mid: states for mid, states in fig.terminal.items() if len(states) != 1}
+    assert not wrong, f"valid manifests without exactly one terminal status: {wrong}"
+    lost = {t: v for t, v in fig.per_topic.items() if v["missing_otherwise"]}
+    assert not lost, f"messages missing from the bags outside recorder outages: {lost}"
+    assert fig.selects["unanswered"] <= fig.kills["scheduler"], fig.selects
+    assert fig.cancels["ended otherwise"] == 0, fig.cancels
+    assert sum(fig.restarts.values()) == sum(fig.kills.values()), (fig.restarts, fig.kills)
+
+
+@pytest.mark.timeout(400)
+def test_short_soak(up, probe, tmp_path):
+    _check(run_soak(up, probe, tmp_path, duration_s=60.0, kill_every_s=12.0))
+
+
+@pytest.mark.validate
+@pytest.mark.timeout(1500)
+def test_long_soak(up, probe, tmp_path):
+    _check(run_soak(up, probe, tmp_path, duration_s=600.0, kill_every_s=25.0))
