@@ -137,7 +137,7 @@ def test_watch_after_publish_shows_the_new_run(nodes, probe, tmp_path):
     out = _ops(nodes.env, "watch", "--no-bar", "--timeout", "60")  # idle planner: the run that ended last
     assert out.returncode == 0 and f"timeline of run {run1} " in out.stdout, _describe(out)
 
-    manifest, constraints = scenario(20, 40, manifest_id="second")
+    manifest, constraints = scenario(20, 150, manifest_id="second")  # still running when watch starts
     second = _scenario_file(tmp_path, "second", manifest, constraints)
     out = _ops(nodes.env, "publish", str(second), "--readers", "3")
     assert out.returncode == 0, _describe(out)
