@@ -93,6 +93,8 @@ CONSTRAINTS = _obj({
                          "maxProperties": 1000},
     "propellant_budget": {"type": ["number", "null"], "exclusiveMinimum": 0},
     "penalty_factor": POSITIVE,
+    # keys, types, ranges and budgets: planning.OPTIMISER_RULES, checked by constraints.py
+    # (planning.check_optimiser) with the same paths and plain-word reasons
     "optimiser": {"type": "object"},
 }, required=("schema",))
 
