@@ -47,8 +47,11 @@ def compile_kernels(log: Optional[Callable[[str], None]] = None) -> float:
     from .planning import plan
 
     t0 = time.perf_counter()
+    # satellite 3 shares the start orbit's plane: its legs are direct (no J2 drift), a leg
+    # family of its own that the first demo run compiled lazily, in every process at once
     sats = (Satellite("1", 5.0, Orbit(a=1.06, e=0.01, i=67.0, raan=10.0, argp=5.0)),
-            Satellite("2", 5.0, Orbit(a=1.07, e=0.02, i=66.0, raan=8.0)))
+            Satellite("2", 5.0, Orbit(a=1.07, e=0.02, i=66.0, raan=8.0)),
+            Satellite("3", 5.0, Orbit(a=1.08, e=0.01, i=66.0, raan=0.0)))
     with compile_lock(log):
         for propulsion, fidelity in (("impulsive", None), ("low_thrust", "analytical"),
                                      ("low_thrust", "shape_based")):
