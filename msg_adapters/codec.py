@@ -133,8 +133,16 @@ def decode_tree(tree: Any, expected: Optional[str] = None) -> Any:
 
 
 def decode(text, expected: Optional[str] = None, max_chars: int = MAX_DOCUMENT_CHARS) -> Any:
-    """Decode JSON text (str or UTF-8 bytes); ``expected`` restricts the schema name."""
-    return decode_tree(parse_json(text, max_chars=max_chars), expected)
+    """Decode JSON text (str or UTF-8 bytes); ``expected`` restricts the schema name.
+
+    Input that exhausts the interpreter (RecursionError, MemoryError: nesting or size beyond
+    what the parser and the limits of :mod:`._tree` catch first) is a DecodeError at ``$``
+    too, so that no input can stop a node."""
+    try:
+        return decode_tree(parse_json(text, max_chars=max_chars), expected)
+    except (RecursionError, MemoryError) as exc:
+        raise DecodeError("$", f"document cannot be decoded: {type(exc).__name__} "
+                          "(too deeply nested or too large)") from None
 
 
 def _decoder(name: str):

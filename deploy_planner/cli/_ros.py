@@ -15,6 +15,9 @@ from msg_adapters import topics as T
 
 from ..nodes.dds import use_dds_profile
 
+#: How long a volatile topic's matched readers must stay unchanged before the first publish [s].
+VOLATILE_SETTLE_S = 1.0
+
 
 class Session:
     """A console node with its executor; :meth:`spin_until` spins with a deadline."""
@@ -27,6 +30,7 @@ class Session:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._pubs: Dict[str, object] = {}
+        self._settled = set()  # volatile topics whose readers publish() has let settle
 
     def publisher(self, topic: T.Topic):
         if topic.name not in self._pubs:
@@ -96,8 +100,23 @@ class Session:
         return self.spin_until(_held_for(complete, settle_s), timeout_s)
 
     def publish(self, topic: T.Topic, text: str, ack_timeout_s: float = 5.0) -> bool:
-        """Publish and wait until every matched reader acknowledged it (reliable QoS)."""
+        """Publish and wait until every matched reader acknowledged it (reliable QoS).
+
+        The first publish on a volatile topic waits (within ``ack_timeout_s``) until this
+        writer's matched readers have been unchanged, and all that the graph shows, for
+        :data:`VOLATILE_SETTLE_S`: a volatile message never reaches a reader that matches after
+        it was sent, and participants are discovered one by one (the recorder missed 2 of 12
+        ``deploy-ops select`` runs under two CPU hogs; a second node's select reader matched
+        up to 0.96 s after the first in 10 console starts)."""
         pub = self.publisher(topic)
+        if not topic.latched and topic.name not in self._settled:
+            self._settled.add(topic.name)
+            count = {"n": pub.get_subscription_count()}
+
+            def unchanged() -> bool:
+                n, count["n"] = count["n"], pub.get_subscription_count()
+                return n == count["n"] and self.matched_all(topic)
+            self.spin_until(_held_for(unchanged, VOLATILE_SETTLE_S), min(ack_timeout_s, 2 * VOLATILE_SETTLE_S))
         msg = String()
         msg.data = text
         pub.publish(msg)

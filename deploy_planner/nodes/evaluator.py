@@ -37,6 +37,7 @@ from std_msgs.msg import String
 
 import msg_adapters
 from msg_adapters import topics as T
+from msg_adapters._tree import MAX_DOCUMENT_CHARS
 
 from ..routing.problem import DeploymentProblem
 from . import remote
@@ -125,6 +126,9 @@ class EvaluatorNode(Node):
 
     # -- documents --------------------------------------------------------------------------
     def _store(self, table, text: str) -> None:
+        if len(text) > MAX_DOCUMENT_CHARS:  # never decodable: not held (64 of them)
+            self.counters["oversized"] += 1
+            return
         with self._docs:
             table[digest(text)] = text
             table.move_to_end(digest(text))

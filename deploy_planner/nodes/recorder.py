@@ -1,40 +1,157 @@
-"""Recorder node: every /deploy/* topic into ``<bag_dir>/<UTC stamp>_<manifest id>.mcap``.
+"""Recorder node: every /deploy/* topic into one bag per session, ``<bag_dir>/<UTC stamp>_<id>.mcap``.
 
-One bag per manifest (``rotate: manifest``, the default): each manifest with a
-readable id closes the current bag and opens ``<stamp>_<its id>.mcap``, which
-starts with the latest constraints received before it (with their original
-receive time), so every bag holds the inputs of its run and replays on its
-own. Messages of a run still in progress when the next manifest arrives (the
-``queue`` policy) land in the next bag; their run ids tell them apart. The
-split is by the order in which the executor takes messages: messages of other
-topics that arrive within the same few milliseconds as a manifest may land on
-either side of it.
-``rotate: session`` keeps one bag per recorder session, named after the first
-manifest; so does an explicit ``bag_path``. Messages before the first manifest
-are held in memory; after ``open_after_s`` without a readable manifest the
-bag is named ``session``. Each message is written with its receive time; a timer calls
-:meth:`BagWriter.flush` so that a killed recorder loses at most
-``flush_period_s`` of messages (docs/wire_formats.md, "Killed recorder").
-Latched topics are subscribed transient-local, so their last message is
-recorded even if it was published before the recorder started.
+One bag per recorder session (process): ``<id>`` is the id of the first manifest
+whose top-level ``id`` can be read (rejected manifests included: the bag is
+named, never split, by its inputs), or ``session`` when none arrives within
+``open_after_s`` (messages before that are held in memory). An explicit
+``bag_path`` is opened at start. A session with several runs keeps them all;
+their run ids tell them apart (``deploy-ops replan --run``).
+
+Messages are recorded as they came (serialised CDR, never parsed: a hostile
+payload is stored byte for byte and cannot stop the recorder; only a
+manifest's id is read, from its first 64 KiB, without recursion). The
+executor does not take them: a thread waits on all the subscriptions
+at once and only hands each message to a queue; a second thread writes the
+queue to the bag (the rosbag2 recorder's design). The subscriptions are
+reliable and KEEP_ALL (latched topics transient local, so the last message
+published before the recorder matched is recorded too), so a reliable writer
+cannot overwrite a sample the recorder has not acknowledged through the
+recorder's history.
+
+"Every message" means every message published on a recorded topic from the
+moment the recorder's reader is matched with its writer (volatile topics do
+not keep earlier ones). Loss that DDS still allows (a writer's KEEP_LAST
+history overwriting a sample before the recorder acknowledged it) is counted,
+never silent: per writer GID from gaps in the publication sequence numbers,
+and from the middleware's message-lost event; both, per topic, go to
+/diagnostics (level WARN once any is lost) and into the bag's rosbag2
+``custom_data`` (``messages_lost``, ``messages_lost_by_topic``,
+``dds_messages_lost``; docs/wire_formats.md, "Recordings").
+
+Each message is written with its DDS reception time as log time and its source
+time as publish time. The writer flushes the open chunk every ``flush_period_s``
+so that a killed recorder loses at most that much (docs/wire_formats.md, "Killed
+recorder").
 """
 from __future__ import annotations
 
+import collections
+import contextlib
 import json
+import queue
+import re
+import struct
 import threading
 import time
 from pathlib import Path
-from typing import List, Optional
+from typing import Dict, List, Optional, Tuple
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
+from rclpy.event_handler import QoSSubscriptionEventType
 from std_msgs.msg import String
 
 from msg_adapters import topics as T
 
 from ..recording import BagWriter, bag_path
-from ._common import INPUT_DEPTH, declare, qos, run
+from ._common import run
+from ._common import declare
+from .direct import NeverScheduled
 
+#: Most messages / bytes held in memory before the bag is open (beyond: dropped and counted).
 PENDING_LIMIT = 100_000
+PENDING_BYTES = 256 * 1024 * 1024
+#: Characters of a manifest searched for its top-level id.
+ID_WINDOW = 64 * 1024
+#: Longest single wait of the reading thread [s] (it re-checks that it should run).
+MAX_WAIT_S = 0.5
+
+
+def reader_qos(topic: T.Topic):
+    """The recorder's QoS on ``topic``: reliable, KEEP_ALL, the topic's durability."""
+    return T.to_rclpy(dict(topic.qos, history="keep_all", depth=0))
+
+
+class LossCounter:
+    """Messages missing per topic, from each writer's publication sequence numbers.
+
+    ``seen(topic, gid, seq)``: the first message of a writer starts its count; a later jump
+    from n to m > n + 1 counts m - n - 1 ``lost``. A writer's numbers start at 1, so a first
+    message m > 1 means m - 1 were published before this reader matched it (``before_match``:
+    not lost, not recordable on a volatile topic; on a latched one the writer kept only the last).
+    """
+
+    def __init__(self):
+        self._last: Dict[Tuple[str, bytes], int] = {}
+        self.lost: "collections.Counter[str]" = collections.Counter()
+        self.before_match: "collections.Counter[str]" = collections.Counter()
+        self.writers = 0
+
+    def seen(self, topic: str, gid: Optional[bytes], seq: Optional[int]) -> None:
+        if gid is None or seq is None:
+            return
+        key = (topic, gid)
+        last = self._last.get(key)
+        if last is None:
+            self.writers += 1
+            if seq > 1:
+                self.before_match[topic] += seq - 1
+        elif seq > last + 1:
+            self.lost[topic] += seq - last - 1
+        if last is None or seq > last:
+            self._last[key] = seq
+
+    @property
+    def total(self) -> int:
+        return sum(self.lost.values())
+
+
+_TOKEN = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"|[{}\[\]:,]')
+
+
+def manifest_id(text: str, window: int = ID_WINDOW) -> Optional[str]:
+    """The top-level ``"id"`` string of a JSON object in the first ``window`` characters of
+    ``text``, or None; nothing is parsed but that string (no recursion, bounded work)."""
+    depth = 0
+    key_next = False
+    key: Optional[str] = None
+    for m in _TOKEN.finditer(text, 0, min(len(text), window)):
+        tok = m.group()
+        c = tok[0]
+        if c in "{[":
+            if depth == 0 and c != "{":
+                return None
+            depth += 1
+            key_next = depth == 1
+            key = None
+        elif c in "}]":
+            depth -= 1
+            if depth <= 0:
+                return None
+        elif depth != 1:
+            continue
+        elif c == ",":
+            key_next, key = True, None
+        elif c == ":":
+            pass
+        elif key_next:
+            key, key_next = tok, False
+        elif key == '"id"':
+            try:
+                value = json.loads(tok)
+            except ValueError:
+                return None
+            return value if isinstance(value, str) and value else None
+    return None
+
+
+def cdr_text(data: bytes, limit: int = ID_WINDOW) -> str:
+    """The first ``limit`` characters (about) of a CDR std_msgs/String's data, invalid UTF-8 replaced."""
+    if len(data) < 8:
+        return ""
+    (n,) = struct.unpack_from("<I" if data[1:2] == b"\x01" else ">I", data, 4)
+    return bytes(data[8:8 + min(max(n - 1, 0), 4 * limit)]).decode("utf-8", "replace")
 
 
 class RecorderNode(Node):
@@ -47,28 +164,127 @@ class RecorderNode(Node):
         self.flush_period_s = declare(self, "flush_period_s", 0.5, "chunk flush period [s]")
         self.open_after_s = declare(self, "open_after_s", 5.0,
                                     "open the bag after this long even without a manifest")
-        self.rotate = declare(self, "rotate", "manifest",
-                              "manifest: a new bag per manifest; session: one bag per session")
-        if self.rotate not in ("manifest", "session"):
-            raise ValueError(f"parameter rotate: {self.rotate!r} is not 'manifest' or 'session'")
-        self._last_constraints: Optional[tuple] = None
+        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.path: Optional[Path] = None
         self.closed_paths: List[Path] = []
-        self._lock = threading.Lock()
+        self.n_received = 0
+        self.n_written = 0
+        self.n_dropped = 0  # held before the bag opened, beyond PENDING_LIMIT/PENDING_BYTES
+        self.n_write_errors = 0
+        self.loss = LossCounter()
+        self.dds_lost: "collections.Counter[str]" = collections.Counter()
         self._writer: Optional[BagWriter] = None
         self._pending: List[tuple] = []
+        self._pending_bytes = 0
         self._t0 = time.monotonic()
+        self._lock = threading.Lock()  # the writer thread's state, read by diagnostics
+        self._queue: "queue.SimpleQueue[Optional[tuple]]" = queue.SimpleQueue()
         self._closed = False
-        self.path: Optional[Path] = None
-        self.n_written = 0
+        group = NeverScheduled()
+        self._subs = []
+        self._lost_events = []
         for topic in T.TOPICS.values():
-            self.create_subscription(String, topic.name, self._callback(topic.name),
-                                     qos(topic, INPUT_DEPTH))
-        self.create_timer(self.flush_period_s, self._flush)
+            sub = self.create_subscription(String, topic.name, _unused, reader_qos(topic), raw=True,
+                                           callback_group=group)
+            self._subs.append((topic.name, sub))
+            with sub.handle:
+                self._lost_events.append(
+                    (topic.name, _rclpy.EventHandle(sub.handle,
+                                                    QoSSubscriptionEventType.RCL_SUBSCRIPTION_MESSAGE_LOST)))
+        self._stop = threading.Event()
+        self._stop_guard = self.create_guard_condition(lambda: None, callback_group=group)
+        self._wait_set = _rclpy.WaitSet(len(self._subs), 1, 0, 0, 0, 0, self.context.handle)
+        if self.explicit:
+            self._open("")
+        self.create_timer(1.0, self._diagnostics)
+        self._writing = threading.Thread(target=self._write_loop, name="recorder-writer", daemon=True)
+        self._reading = threading.Thread(target=self._read_loop, name="recorder-reader", daemon=True)
+        self._writing.start()
+        self._reading.start()
 
-    def _callback(self, name: str):
-        def on_message(msg: String) -> None:
-            self._record(name, msg.data, time.time_ns())
-        return on_message
+    # -- reading thread: take every ready message, hand it to the queue ---------------------
+    def _read_loop(self) -> None:
+        ws, timeout_ns = self._wait_set, int(MAX_WAIT_S * 1e9)
+        while not self._stop.is_set() and self.context.ok():
+            try:
+                with contextlib.ExitStack() as held:  # held while waited on (see direct.py)
+                    held.enter_context(self.context.handle)
+                    held.enter_context(self._stop_guard.handle)
+                    for _, sub in self._subs:
+                        held.enter_context(sub.handle)
+                    ws.clear_entities()
+                    for _, sub in self._subs:
+                        ws.add_subscription(sub.handle)
+                    ws.add_guard_condition(self._stop_guard.handle)
+                    ws.wait(timeout_ns)
+                self._take_all()
+            except Exception as exc:  # noqa: BLE001 - the node is going away, or a take failed
+                if self._stop.is_set() or not self.context.ok():
+                    return
+                self.get_logger().error(f"reading failed: {exc!r}")
+                self._stop.wait(0.1)
+
+    def _take_all(self) -> None:
+        """Take until every subscription is empty (messages of one wake-up, topic by topic)."""
+        more = True
+        while more and not self._stop.is_set():
+            more = False
+            for name, sub in self._subs:
+                with sub.handle:
+                    got = sub.handle.take_message(sub.msg_type, True)
+                if got is not None:
+                    more = True
+                    self._queue.put((name, got[0], got[1]))
+
+    # -- writing thread ------------------------------------------------------------------------
+    def _write_loop(self) -> None:
+        last_flush = time.monotonic()
+        while True:
+            try:
+                item = self._queue.get(timeout=self.flush_period_s)
+            except queue.Empty:
+                item = ()
+            if item is None:
+                return
+            with self._lock:
+                try:
+                    if item:
+                        self._record(*item)
+                    if time.monotonic() - last_flush >= self.flush_period_s:
+                        last_flush = time.monotonic()
+                        if self._writer is not None:
+                            self._writer.flush()
+                        elif self._pending and time.monotonic() - self._t0 > self.open_after_s:
+                            self._open("session")
+                except Exception as exc:  # noqa: BLE001 - a failed write (disk full) must not stop the node
+                    self.n_write_errors += 1
+                    self.get_logger().error(f"writing the bag failed: {exc!r}")
+
+    def _record(self, topic: str, data: bytes, info: dict) -> None:
+        self.n_received += 1
+        gid = info.get("publisher_gid")
+        self.loss.seen(topic, gid.get("data") if gid else None, info.get("publication_sequence_number"))
+        stamp = info.get("received_timestamp") or time.time_ns()
+        item = (topic, data, stamp, info.get("source_timestamp") or stamp)
+        if self._writer is not None:
+            self._write(item)
+            return
+        if topic == T.MANIFEST.name:
+            mid = manifest_id(cdr_text(data))
+            if mid is not None:
+                self._pending.append(item)
+                self._open(mid)
+                return
+        if len(self._pending) >= PENDING_LIMIT or self._pending_bytes + len(data) > PENDING_BYTES:
+            self.n_dropped += 1
+            return
+        self._pending.append(item)
+        self._pending_bytes += len(data)
+
+    def _write(self, item: tuple) -> None:
+        topic, data, stamp, source = item
+        self._writer.write_serialized(topic, data, stamp, publish_ns=source)
+        self.n_written += 1
 
     def _open(self, manifest_id: str) -> None:
         self.path = Path(self.explicit) if self.explicit else bag_path(manifest_id, directory=self.bag_dir)
@@ -76,83 +292,99 @@ class RecorderNode(Node):
         while self.path.exists():  # two sessions in one second
             self.path = self.path.with_name(f"{self.path.stem.rsplit('~', 1)[0]}~{n}.mcap")
             n += 1
-        self._writer = BagWriter(self.path, custom_data={"recorder": self.get_fully_qualified_name()})
+        self._writer = BagWriter(self.path, flush_interval_s=None,
+                                 custom_data={"recorder": self.get_fully_qualified_name()})
         for topic in T.TOPICS.values():
             self._writer.add_topic(topic.name, topic.qos)
         for item in self._pending:
-            self._writer.write(*item)
-            self.n_written += 1
+            self._write(item)
         self._pending.clear()
+        self._pending_bytes = 0
         self.get_logger().info(f"recording to {self.path}")
 
-    def _record(self, topic: str, text: str, stamp_ns: int) -> None:
+    # -- loss reports ----------------------------------------------------------------------
+    def _poll_lost_events(self) -> None:
+        for name, event in self._lost_events:
+            try:
+                with event:
+                    status = event.take_event()
+            except Exception:  # noqa: BLE001 - unsupported, or the node is going away
+                continue
+            if status is not None:
+                self.dds_lost[name] = max(self.dds_lost[name], int(status.total_count))
+
+    def loss_report(self) -> Dict[str, str]:
+        """The counts of the bag's ``custom_data`` and of the diagnostics (str -> str)."""
         with self._lock:
-            if self._closed:
-                return
-            if self._writer is None:
-                if topic == T.MANIFEST.name:
-                    mid = _manifest_id(text)
-                    if mid is not None:
-                        self._pending.append((topic, text, stamp_ns))
-                        self._open(mid)
-                        return
-                if topic == T.CONSTRAINTS.name:
-                    self._last_constraints = (topic, text, stamp_ns)
-                if len(self._pending) < PENDING_LIMIT:
-                    self._pending.append((topic, text, stamp_ns))
-                return
-            if topic == T.MANIFEST.name and self.rotate == "manifest" and not self.explicit:
-                mid = _manifest_id(text)
-                if mid is not None:
-                    self._rotate(mid, (topic, text, stamp_ns))
-                    return
-            if topic == T.CONSTRAINTS.name:
-                self._last_constraints = (topic, text, stamp_ns)
-            self._writer.write(topic, text, stamp_ns)
-            self.n_written += 1
+            gaps = {k: v for k, v in sorted(self.loss.lost.items()) if v}
+            dds = {k: v for k, v in sorted(self.dds_lost.items()) if v}
+            before = {k: v for k, v in sorted(self.loss.before_match.items()) if v}
+            # both count the same samples, each may miss some: a gap shows only once a later
+            # message of that writer arrives; the event only where the middleware sees the loss
+            lost = {k: max(gaps.get(k, 0), dds.get(k, 0)) for k in sorted(set(gaps) | set(dds))}
+            return {"messages_received": str(self.n_received), "messages_written": str(self.n_written),
+                    "messages_lost": str(sum(lost.values()) + self.n_dropped),
+                    "messages_lost_by_topic": json.dumps(lost, sort_keys=True),
+                    "messages_dropped_before_open": str(self.n_dropped),
+                    "sequence_gaps_by_topic": json.dumps(gaps, sort_keys=True),
+                    "dds_messages_lost_by_topic": json.dumps(dds, sort_keys=True),
+                    "messages_before_match_by_topic": json.dumps(before, sort_keys=True),
+                    "write_errors": str(self.n_write_errors)}
 
-    def _rotate(self, manifest_id: str, manifest: tuple) -> None:
-        """Close the current bag; the next starts with the latest constraints and ``manifest``."""
-        self._close_writer()
-        self._pending = ([self._last_constraints] if self._last_constraints else []) + [manifest]
-        self.n_written = 0
-        self._open(manifest_id)
-
-    def _close_writer(self) -> None:
-        self._writer.close()
-        self.closed_paths.append(self.path)
-        self.get_logger().info(f"closed {self.path} ({self.n_written} messages)")
-        self._writer = None
-
-    def _flush(self) -> None:
-        with self._lock:
-            if self._closed:
-                return
-            if self._writer is None:
-                if self._pending and time.monotonic() - self._t0 > self.open_after_s:
-                    self._open("session")
-                return
-            self._writer.flush()
+    def _diagnostics(self) -> None:
+        self._poll_lost_events()
+        report = self.loss_report()
+        lost = int(report["messages_lost"])
+        st = DiagnosticStatus(level=DiagnosticStatus.WARN if lost or self.n_write_errors else DiagnosticStatus.OK,
+                              name=f"deploy_planner/{self.get_name()}", hardware_id="",
+                              message=(f"{lost} messages lost" if lost else "recording"))
+        matched = {}
+        for name, sub in self._subs:
+            try:
+                matched[name] = sub.get_publisher_count()
+            except Exception:  # noqa: BLE001 - the node is going away
+                pass
+        values = dict(report, queued=str(self._queue.qsize()), writers_seen=str(self.loss.writers),
+                      matched_writers=json.dumps(matched, sort_keys=True), bag=str(self.path or ""))
+        st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        arr = DiagnosticArray()
+        arr.header.stamp = self.get_clock().now().to_msg()
+        arr.status = [st]
+        try:
+            self.pub_diag.publish(arr)
+        except Exception:  # noqa: BLE001 - the node may be shutting down
+            pass
 
     def close(self) -> None:
-        """Finalise the bag (summary, rosbag2 metadata, footer)."""
+        """Write every message taken so far, then finalise the bag (summary, rosbag2 metadata
+        with the loss counts, footer)."""
+        if self._closed:
+            return
+        self._closed = True
+        self._stop.set()
+        try:
+            self._stop_guard.trigger()
+        except Exception:  # noqa: BLE001 - already destroyed
+            pass
+        self._reading.join(5.0)
+        self._queue.put(None)
+        self._writing.join(60.0)
+        self._poll_lost_events()
         with self._lock:
-            if self._closed:
-                return
-            self._closed = True
             if self._writer is None and self._pending:
                 self._open("session")
-            if self._writer is not None:
-                self._close_writer()
+            writer = self._writer
+        if writer is not None:
+            writer.update_custom_data(self.loss_report())
+            with self._lock:
+                writer.close()
+                self.closed_paths.append(self.path)
+                self._writer = None
+            self.get_logger().info(f"closed {self.path} ({self.n_written} messages)")
 
 
-def _manifest_id(text: str) -> Optional[str]:
-    try:
-        doc = json.loads(text)
-    except ValueError:
-        return None
-    mid = doc.get("id") if isinstance(doc, dict) else None
-    return mid if isinstance(mid, str) and mid else None
+def _unused(msg) -> None:
+    """Callback of the subscriptions: never called (no executor takes them)."""
 
 
 def main(args=None) -> int:

@@ -86,7 +86,11 @@ class SchedulerNode(Node):
             return
         self._plans = ps
         if ps.plans:
-            self._schedule(choose(ps.plans, self.policy))
+            try:
+                self._schedule(choose(ps.plans, self.policy))
+            except Exception as exc:  # noqa: BLE001 - a plan that cannot be scheduled must not stop the node
+                publish_error(self, self.pub_errors, msg_adapters.DecodeError("$", f"scheduling failed: {exc!r}"),
+                              T.PLAN.name, msg.data)
 
     def _on_select(self, msg: String) -> None:
         try:

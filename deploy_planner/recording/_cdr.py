@@ -39,7 +39,10 @@ def serialize_string(text: str) -> bytes:
 
 
 def deserialize_string(buf: bytes) -> str:
-    """``data`` of a CDR-serialised std_msgs/String (little or big endian); ValueError if malformed."""
+    """``data`` of a CDR-serialised std_msgs/String (little or big endian); ValueError if malformed.
+
+    Bytes that are not UTF-8 (a recorder stores what it received as-is) become U+FFFD, as
+    rclpy does when it takes such a message."""
     buf = bytes(buf)
     if len(buf) < 8:
         raise ValueError(f"CDR String too short ({len(buf)} bytes)")
@@ -52,4 +55,14 @@ def deserialize_string(buf: bytes) -> str:
         raise ValueError(f"unsupported CDR encapsulation {head.hex()}")
     if n < 1 or 8 + n > len(buf) or buf[8 + n - 1] != 0:
         raise ValueError("CDR String length field does not match the buffer")
-    return buf[8:8 + n - 1].decode("utf-8")
+    return buf[8:8 + n - 1].decode("utf-8", "replace")
+
+
+def message_text(buf: bytes) -> str:
+    """:func:`deserialize_string`, or for bytes that are no CDR String (a recorder stores what
+    DDS delivered, as-is) the best-effort text of what follows the 8-byte header (U+FFFD for
+    bytes that are not UTF-8), so that a bag with such a message still reads."""
+    try:
+        return deserialize_string(buf)
+    except ValueError:
+        return bytes(buf)[8:].split(b"\x00", 1)[0].decode("utf-8", "replace")

@@ -16,7 +16,7 @@ from mcap.records import Channel, Chunk, DataEnd, Footer, Message, Metadata, Sch
 from mcap.stream_reader import StreamReader, breakup_chunk
 
 from . import _metadata
-from ._cdr import deserialize_string
+from ._cdr import message_text
 from ._qos import parse_qos_profiles
 
 
@@ -82,7 +82,7 @@ class BagReader:
         for _schema, channel, message in self._reader.iter_messages(log_time_order=True):
             if channel.id not in qos:
                 qos[channel.id] = _channel_qos(channel)
-            yield BagMessage(channel.topic, deserialize_string(message.data), message.log_time,
+            yield BagMessage(channel.topic, message_text(message.data), message.log_time,
                              qos[channel.id])
 
     def close(self) -> None:
@@ -133,7 +133,7 @@ def scan(path: Union[str, Path]) -> ScanResult:
             ch = channels.get(rec.channel_id)
             if ch is None:
                 raise BagError(f"message on unknown channel {rec.channel_id}")
-            result.messages.append(BagMessage(ch.topic, deserialize_string(rec.data), rec.log_time,
+            result.messages.append(BagMessage(ch.topic, message_text(rec.data), rec.log_time,
                                               qos[rec.channel_id]))
 
     with open(path, "rb") as f:

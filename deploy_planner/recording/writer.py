@@ -116,6 +116,14 @@ class BagWriter:
     def write(self, topic: str, json_text: str, stamp_ns: int,
               publish_ns: Optional[int] = None) -> None:
         """Record ``json_text`` on ``topic`` at receive time ``stamp_ns`` [ns since the Unix epoch]."""
+        if topic not in self._channels:
+            raise KeyError(f"topic {topic!r} was not added")
+        self.write_serialized(topic, serialize_string(json_text), stamp_ns, publish_ns)
+
+    def write_serialized(self, topic: str, cdr: bytes, stamp_ns: int,
+                         publish_ns: Optional[int] = None) -> None:
+        """Record a message as received: ``cdr`` is a serialised std_msgs/String (e.g. an
+        rclpy ``raw=True`` subscription's bytes), stored as-is, whatever its text holds."""
         if self._closed:
             raise ValueError("bag is closed")
         try:
@@ -126,13 +134,17 @@ class BagWriter:
         if stamp_ns < 0:
             raise ValueError(f"stamp_ns must be >= 0, got {stamp_ns}")
         self._counts[topic] += 1
-        self._writer.add_message(channel, log_time=stamp_ns, data=serialize_string(json_text),
+        self._writer.add_message(channel, log_time=stamp_ns, data=bytes(cdr),
                                  publish_time=stamp_ns if publish_ns is None else int(publish_ns),
                                  sequence=self._counts[topic])
         self._start = stamp_ns if self._start is None else min(self._start, stamp_ns)
         self._end = stamp_ns if self._end is None else max(self._end, stamp_ns)
         if self._flush_interval is not None and time.monotonic() - self._last_flush > self._flush_interval:
             self.flush()
+
+    def update_custom_data(self, data: Dict[str, str]) -> None:
+        """Add to (or replace in) the ``custom_data`` of the rosbag2 metadata written at close."""
+        self._custom.update({str(k): str(v) for k, v in data.items()})
 
     def flush(self) -> None:
         """Close the open chunk (if it holds messages) and hand it to the OS."""

@@ -1,13 +1,10 @@
-"""Hostile documents and bursts of manifests through the live planner; a killed recorder."""
+"""Hostile documents and bursts of manifests through the live planner (the killed recorder is in
+test_recorder.py)."""
 import json
-import os
-import signal
-import time
 
 import pytest
 
 import msg_adapters
-from deploy_planner.recording import read_truncated
 from msg_adapters import topics as T
 
 from .helpers import scenario, texts
@@ -207,31 +204,3 @@ def test_burst_of_1000_manifests_queue_policy(nodes, probe):
     """1000 manifests back to back, queue policy: every one planned, none lost (about 2 min)."""
     states = _burst(nodes, probe, 1000, "queue")
     assert set(states.values()) == {"finished"}
-
-
-@pytest.mark.timeout(90)
-def test_recorder_sigkill_leaves_readable_chunks(nodes, probe, tmp_path):
-    bag = tmp_path / "killed.mcap"
-    nodes.start("recorder", params={"bag_path": str(bag), "flush_period_s": 0.2})
-    probe.wait_readers(T.STATUS, ["recorder"], 60)
-    m, _ = scenario()
-    probe.publish(T.MANIFEST, msg_adapters.encode(m))
-    pub = probe.publisher(T.STATUS)
-    probe.spin_until(lambda: pub.get_subscription_count() >= 2, 30, "recorder matched on status")
-    sent = []
-    for k in range(300):
-        text = json.dumps({"schema": "status@1", "run_id": "r", "state": "running", "generation": k,
-                           "evaluations": 0, "front_size": 0})
-        probe.publish(T.STATUS, text, ack=False)  # keep_last 10 writer: pace by our own reader
-        sent.append(text)
-        probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")
-    probe.spin_for(1.0)  # > flush period: everything sent is in complete chunks
-    nodes.kill("recorder")
-    msgs = read_truncated(bag)
-    status = [x.text for x in msgs if x.topic == T.STATUS.name]
-    # the keep_last 10 writer may drop a few samples at the very start while the recorder opens
-    # its bag; what was recorded reads back as a gap-free, in-order run of what was sent
-    assert len(status) >= 250, len(status)
-    start = sent.index(status[0])
-    assert status == sent[start:start + len(status)]
-    assert [x.topic for x in msgs][0] == T.MANIFEST.name

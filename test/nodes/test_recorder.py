@@ -1,8 +1,18 @@
-"""The recorder writes one bag per manifest, each starting with the constraints it was planned with."""
+"""The recorder: one bag per session, every message recorded (under load too), loss counted."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
 import pytest
+from rclpy.duration import Duration
 from rosbags.highlevel import AnyReader
 
 import msg_adapters
+from deploy_planner.nodes.recorder import LossCounter, cdr_text, manifest_id
+from deploy_planner.recording import BagReader, read_truncated
 from msg_adapters import topics as T
 
 from .helpers import scenario, texts
@@ -14,27 +24,198 @@ def _read(path):
                 for c, _, raw in reader.messages()]
 
 
-@pytest.mark.timeout(90)
-def test_one_bag_per_manifest_with_its_constraints(nodes, probe, tmp_path):
-    nodes.start("recorder", params={"bag_dir": str(tmp_path), "flush_period_s": 0.2})
-    for topic in (T.MANIFEST, T.CONSTRAINTS, T.STATUS):  # graph entry and DDS match, each topic
+def _status(k, pad=""):
+    return json.dumps({"schema": "status@1", "run_id": "r", "state": "running", "generation": k,
+                       "evaluations": 0, "front_size": 0, "pad": pad})
+
+
+# -- the pure parts ----------------------------------------------------------------------------
+
+def test_manifest_id_reads_the_top_level_id_only():
+    m, _ = texts(*scenario(4, 1, manifest_id="run a"))
+    assert manifest_id(m) == "run a"
+    assert manifest_id('{"satellites": [{"id": "sat-1"}], "id": "top"}') == "top"
+    assert manifest_id('{"satellites": [{"id": "sat-1"}]}') is None
+    assert manifest_id('{"x": "\\"id\\": \\"no\\"", "id": "yes"}') == "yes"
+    assert manifest_id('{"id": 3}') is None and manifest_id('{"id": ""}') is None
+    assert manifest_id('["id", "x"]') is None and manifest_id("not json") is None
+
+
+def test_manifest_id_of_hostile_text_is_bounded():
+    """Nesting 10,000 deep once stopped the recorder (RecursionError from json.loads)."""
+    deep = '{"schema": "manifest@1", "x": ' + "[" * 40_000 + "]" * 40_000 + ', "id": "late"}'
+    assert manifest_id(deep) is None  # the id is past the 64 KiB window
+    assert manifest_id('{"id": "early", "x": ' + "[" * 10_000 + "]" * 10_000 + "}") == "early"
+    assert manifest_id("[" * 100_000) is None
+    assert manifest_id('{"a":' * 100_000) is None
+    assert manifest_id('{"id": "\\ud800"}') == "\ud800"  # named, never written to the path as-is
+    assert manifest_id('{"id": "x' + "y" * 10_000_000) is None
+
+
+def test_cdr_text_never_raises():
+    assert cdr_text(b"\x00\x01\x00\x00\x03\x00\x00\x00hi\x00") == "hi"
+    assert cdr_text(b"\x00\x01\x00\x00\x04\x00\x00\x00a\xffb\x00") == "a\ufffdb"
+    for bad in (b"", b"\x00\x01", b"\x00\x01\x00\x00\xf0\xff\xff\xffab\x00", b"\x00\x01\x00\x00"):
+        assert isinstance(cdr_text(bad), str)
+
+
+def test_loss_counter_per_writer():
+    c = LossCounter()
+    for seq in (1, 2, 3, 7, 8):
+        c.seen("/s", b"a", seq)
+    for seq in (40, 41, 43):  # a writer first seen at 40: 39 before the match, not lost
+        c.seen("/s", b"b", seq)
+    c.seen("/p", b"a", 5)
+    c.seen("/s", None, 9)  # no sequence information: not counted
+    assert c.lost == {"/s": 3 + 1} and c.total == 4
+    assert c.before_match == {"/s": 39, "/p": 4}
+    assert c.writers == 3
+
+
+# -- live ------------------------------------------------------------------------------------
+
+class RecorderDiagnostics:
+    """The recorder's /diagnostics values, as the probe receives them."""
+
+    def __init__(self, probe):
+        from diagnostic_msgs.msg import DiagnosticArray
+
+        self.probe, self.values = probe, []
+        probe.node.create_subscription(
+            DiagnosticArray, "/diagnostics",
+            lambda arr: self.values.extend({kv.key: kv.value for kv in st.values} for st in arr.status
+                                           if st.name.endswith("/recorder")), 50)
+
+    def wait_matched(self, topics, timeout_s=60):
+        """Until the recorder's readers are matched, on the recorder's side, with every writer
+        the graph shows on each topic (the probe's included): a writer matches a known reader
+        at once, but a volatile message it sends before the reader has matched it back is not
+        delivered (the first 178 of 300 status messages of this test were lost once)."""
+        def ok():
+            if not self.values:
+                return False
+            matched = json.loads(self.values[-1]["matched_writers"])
+            return all(matched.get(t.name, 0) >= len(self.probe.node.get_publishers_info_by_topic(t.name))
+                       for t in topics)
+        for t in topics:
+            self.probe.publisher(t)
+        self.probe.spin_until(ok, timeout_s, "the recorder matched every writer")
+
+
+def _start(nodes, probe, **params):
+    nodes.start("recorder", params=dict({"flush_period_s": 0.2}, **params))
+    for topic in T.TOPICS.values():
         probe.wait_readers(topic, ["recorder"], 60)
-        pub = probe.publisher(topic)
-        probe.spin_until(lambda: pub.get_subscription_count() >= 1, 30, f"recorder matched on {topic.name}")
+    diag = RecorderDiagnostics(probe)
+    diag.wait_matched(list(T.TOPICS.values()))
+    return diag
+
+
+@pytest.mark.timeout(90)
+def test_one_bag_per_session_rejected_manifests_included(nodes, probe, tmp_path):
+    """A rejected manifest once opened a new bag (260 bag files in one session)."""
+    _start(nodes, probe, bag_dir=str(tmp_path))
     m_a, c_a = texts(*scenario(4, 1, manifest_id="run_a"))
     m_b, _ = texts(*scenario(4, 1, manifest_id="run_b"))
-    status = '{"schema": "status@1", "run_id": "r", "state": "running", "generation": 1, ' \
-             '"evaluations": 0, "front_size": 0}'
-    probe.publish(T.CONSTRAINTS, c_a)
-    probe.publish(T.MANIFEST, m_a)
-    probe.publish(T.STATUS, status)
-    probe.spin_for(0.5)  # the executor takes ready topics in subscription order, not arrival order
-    probe.publish(T.MANIFEST, m_b)  # same constraints: the second bag must carry them too
+    rejected = [json.dumps(dict(json.loads(m_b), id=f"bad_{k}", extra=k)) for k in range(5)]
+    sent = [(T.CONSTRAINTS, c_a), (T.MANIFEST, m_a), (T.STATUS, _status(1))]
+    sent += [(T.MANIFEST, r) for r in rejected] + [(T.MANIFEST, m_b)]
+    for topic, text in sent:
+        probe.publish(topic, text)
     probe.spin_for(0.5)
     assert nodes.stop("recorder") == 0
-    bags = sorted(tmp_path.glob("*.mcap"), key=lambda p: p.stat().st_mtime)
-    assert [p.stem.split("_", 1)[1] for p in bags] == ["run_a", "run_b"], bags
-    first, second = _read(bags[0]), _read(bags[1])
-    assert first == [(T.CONSTRAINTS.name, c_a), (T.MANIFEST.name, m_a), (T.STATUS.name, status)]
-    assert second == [(T.CONSTRAINTS.name, c_a), (T.MANIFEST.name, m_b)]
-    assert msg_adapters.decode_manifest(second[1][1]).id == "run_b"
+    bags = list(tmp_path.glob("*.mcap"))
+    assert [p.stem.split("_", 1)[1] for p in bags] == ["run_a"], bags
+    assert sorted(_read(bags[0])) == sorted((t.name, text) for t, text in sent)
+    with BagReader(bags[0]) as bag:
+        custom = bag.metadata()["custom_data"]
+    assert custom["messages_lost"] == "0" and custom["messages_lost_by_topic"] == "{}"
+    assert custom["messages_written"] == str(len(sent))
+
+
+@pytest.mark.timeout(90)
+def test_recorder_sigkill_leaves_readable_chunks(nodes, probe, tmp_path):
+    bag = tmp_path / "killed.mcap"
+    _start(nodes, probe, bag_path=str(bag))
+    m, _ = scenario()
+    probe.publish(T.MANIFEST, msg_adapters.encode(m))
+    sent = []
+    for k in range(300):
+        sent.append(_status(k))
+        probe.publish(T.STATUS, sent[-1], ack=False)  # keep_last 10 writer: pace by our own reader
+        probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")
+    probe.spin_for(1.0)  # > flush period: everything sent is in complete chunks
+    nodes.kill("recorder")
+    msgs = read_truncated(bag)
+    assert [x.text for x in msgs if x.topic == T.STATUS.name] == sent
+    assert [x.topic for x in msgs][0] == T.MANIFEST.name
+
+
+@pytest.mark.timeout(150)
+def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
+    """Bursts while two CPU-bound processes keep both cores busy: every message is in the bag.
+    Then the recorder is stopped (SIGSTOP) under a burst that its writers' KEEP_LAST history
+    cannot hold: what DDS loses is counted on /diagnostics and in the bag, exactly."""
+    bag = tmp_path / "load.mcap"
+    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        diag = _start(nodes, probe, bag_path=str(bag))
+        probe.publish(T.MANIFEST, texts(*scenario(4, 1, manifest_id="load"))[0])
+        sent = {T.STATUS.name: [], T.EVAL_REQUEST.name: [], T.ERRORS.name: []}
+        for k in range(2000):  # unpaced: as fast as the probe publishes
+            for topic, pad in ((T.STATUS, 200), (T.EVAL_REQUEST, 4000), (T.ERRORS, 50)):
+                if topic is T.STATUS or k % 4 == 0:
+                    sent[topic.name].append(_status(k, "x" * pad))
+                    probe.publish(topic, sent[topic.name][-1], ack=False)
+        for name in sent:
+            assert probe.publisher(T.TOPICS[name]).wait_for_all_acked(Duration(seconds=60))
+    finally:
+        for h in hogs:
+            h.kill()
+            h.wait()
+    # stopped for well under the 20 s participant lease (else the writer unmatches the recorder
+    # and sends it nothing: not a loss DDS can see)
+    proc = nodes.procs["recorder"]
+    try:
+        os.kill(proc.pid, signal.SIGSTOP)
+        lost_burst = [_status(k, "y" * 1000) for k in range(1000)]
+        t0 = time.monotonic()
+        try:
+            for text in lost_burst:
+                probe.publish(T.STATUS, text, ack=False)
+        finally:
+            os.kill(proc.pid, signal.SIGCONT)
+        stopped_s = time.monotonic() - t0
+        assert probe.publisher(T.STATUS).wait_for_all_acked(Duration(seconds=60))
+        probe.publish(T.STATUS, _status(-1))  # a gap in the sequence shows at the next message
+
+        def both_counted():
+            last = diag.values[-1] if diag.values else {}
+            return all(json.loads(last.get(k, "{}")) for k in ("sequence_gaps_by_topic",
+                                                                 "dds_messages_lost_by_topic"))
+        try:
+            probe.spin_until(both_counted, 60, "the loss on the recorder's /diagnostics")
+        except AssertionError as exc:
+            raise AssertionError(f"{exc} (stopped {stopped_s:.1f} s); last: "
+                                 f"{diag.values[-1] if diag.values else None}") from None
+        reported = diag.values[-1]
+    finally:
+        os.kill(proc.pid, signal.SIGCONT)
+    assert nodes.stop("recorder", timeout=60) == 0
+    with BagReader(bag) as reader:
+        got = {}
+        for msg in reader:
+            got.setdefault(msg.topic, []).append(msg.text)
+        custom = reader.metadata()["custom_data"]
+    for name, texts_sent in sent.items():
+        assert got[name][:len(texts_sent)] == texts_sent, name  # every one, in order
+    assert got[T.STATUS.name][-1] == _status(-1)
+    recorded_of_burst = got[T.STATUS.name][len(sent[T.STATUS.name]):-1]
+    kept = set(recorded_of_burst)
+    assert recorded_of_burst == [t for t in lost_burst if t in kept]  # in order, no duplicates
+    lost = len(lost_burst) - len(recorded_of_burst)
+    assert lost > 0, "the stopped recorder lost nothing: the test did not test loss reporting"
+    for key in ("messages_lost_by_topic", "sequence_gaps_by_topic", "dds_messages_lost_by_topic"):
+        assert json.loads(custom[key]) == {T.STATUS.name: lost}, (key, custom)
+    assert custom["messages_lost"] == str(lost)
+    assert json.loads(reported["messages_lost_by_topic"]) == {T.STATUS.name: lost}, reported
