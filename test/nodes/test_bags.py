@@ -82,6 +82,8 @@ def test_replay_into_a_live_node_set(nodes, probe):
     plan = [d for d in probe.docs(T.PLAN.name) if d["run_id"] == recorded_plan["run_id"]][-1]
     assert plan["plans"] == recorded_plan["plans"]  # same inputs, same seed: the same front
     timeline = [d for d in probe.docs(T.TIMELINE.name) if d["run_id"] == recorded_plan["run_id"]][-1]
-    assert timeline == recorded_timeline
+    # recorded as timeline@1; timeline@2 adds only the optional request_id (not set on a new plan)
+    assert timeline["schema"] == "timeline@2" and "request_id" not in timeline
+    assert dict(timeline, schema=None) == dict(recorded_timeline, schema=None)
     assert probe.docs(T.EVAL_RESULT.name), "evaluated by the evaluator node"
     assert not probe.got[T.ERRORS.name]
