@@ -87,9 +87,15 @@ def load_scenario(path) -> Tuple[Manifest, Constraints]:
     """(Manifest, Constraints) of a scenario YAML (module docstring), via msg_adapters."""
     from msg_adapters import decode_tree, parse_yaml
 
+    from msg_adapters import DecodeError
+    from msg_adapters.errors import format_path
+
     tree = parse_yaml(Path(path).read_text(encoding="utf-8"))
     if not isinstance(tree, dict) or "manifest" not in tree:
         raise ValueError(f"{path}: a scenario needs a 'manifest' (and optionally 'constraints') mapping")
+    extra = sorted(str(k) for k in tree if k not in ("manifest", "constraints"))
+    if extra:
+        raise DecodeError(format_path([extra[0]]), "unknown field of a scenario; known: constraints, manifest")
     manifest = decode_tree(tree["manifest"], "manifest")
     cdoc = tree.get("constraints") or {"schema": "constraints@1"}
     constraints = decode_tree(cdoc, "constraints")

@@ -231,3 +231,15 @@ def test_routes_that_cannot_be_dated_are_dropped():
     plans, info = plan(man, cons, seed=0)
     assert info.n_undatable > 0
     assert all(p.releases[-1].epoch < "9999" for p in plans)
+
+
+def test_scenario_files_reject_unknown_top_level_keys(tmp_path):
+    from msg_adapters import DecodeError
+
+    text = (SCENARIOS / "seed000_4_4_1_leo6.yaml").read_text()
+    path = tmp_path / "s.yaml"
+    path.write_text(text + "\nconstraint:\n  schema: constraints@1\n")  # a typo: ignored before
+    with pytest.raises(DecodeError) as err:
+        load_scenario(path)
+    assert (err.value.path, err.value.reason) == ("$.constraint", "unknown field of a scenario; "
+                                                                  "known: constraints, manifest")
