@@ -26,6 +26,12 @@ def _terminal(probe, manifest_id):
 
 @pytest.mark.timeout(240)
 def test_killed_evaluator_is_restarted_and_used_again(up, probe):
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    supervisor = {}
+    probe.node.create_subscription(DiagnosticArray, "/diagnostics", lambda arr: supervisor.update(
+        {st.name: (st.message, {kv.key: kv.value for kv in st.values}) for st in arr.status
+         if st.name.startswith("deploy_planner/supervisor/")}), 50)
     u = up("--evaluators", "2", "--no-recorder", "--respawn-delay", "0.5",
            "-p", "planner:eval_timeout_s:=1.0", "-p", "planner:evaluator_wait_s:=10.0")
     probe.wait_readers(T.MANIFEST, ["planner", "scheduler", "evaluator_1", "evaluator_2"], 60)
@@ -41,6 +47,11 @@ def test_killed_evaluator_is_restarted_and_used_again(up, probe):
     u.wait_log(r"evaluator_2 exited with -9 \(signal 9\); restarting", 10)
     u.wait_log(r"restarted evaluator_2 \(restart 1, pid \d+\)", 10)
     u.wait_log(r"\[evaluator_2\]: kernels loaded", 60)  # the new process is warm
+    probe.spin_until(lambda: supervisor.get("deploy_planner/supervisor/evaluator_2", ("", {}))[1].get("restarts")
+                     == "1", 10, "the restart on /diagnostics")
+    state, values = supervisor["deploy_planner/supervisor/evaluator_2"]
+    assert state == "running" and values["last_exit"] == "-9" and values["pid"] == str(u.pid("evaluator_2"))
+    assert supervisor["deploy_planner/supervisor/evaluator_1"][1]["restarts"] == "0"
     # the restarted evaluator (same name, new process) shares the next run
     n_before = len(probe.docs(T.EVAL_RESULT.name))
     manifest2, constraints2 = scenario(20, 20, manifest_id="second")
