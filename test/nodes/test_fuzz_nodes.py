@@ -200,6 +200,8 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
                 probe.publish(topic, item, ack_s=20)
             sent[topic.name].append(item)
     print(f"corpus of {sum(map(len, sent.values()))} messages sent in {time.monotonic() - t0:.1f} s")
+    # a writer of /deploy/eval/result looks like an evaluator to the planner
+    probe.node.destroy_publisher(probe.pubs.pop(T.EVAL_RESULT.name))
 
     expected = Counter()
     for node, name in REPORTED:

@@ -25,6 +25,10 @@ def _start(nodes, probe, evaluators=1, planner_params=None, recorder_path=None):
     readers = ["planner", "scheduler", *names] + (["recorder"] if recorder_path else [])
     probe.wait_readers(T.MANIFEST, readers, 60)
     probe.wait_writers(T.EVAL_RESULT, names, 30)
+    if recorder_path is not None:  # the planner's first status once preceded the recorder's match
+        from .test_recorder import RecorderDiagnostics
+        probe.wait_writers(T.STATUS, ["planner"], 30)
+        RecorderDiagnostics(probe).wait_matched(list(T.TOPICS.values()), with_probe=False)
     return names
 
 

@@ -86,18 +86,20 @@ class RecorderDiagnostics:
             lambda arr: self.values.extend({kv.key: kv.value for kv in st.values} for st in arr.status
                                            if st.name.endswith("/recorder")), 50)
 
-    def wait_matched(self, topics, timeout_s=60):
+    def wait_matched(self, topics, timeout_s=60, with_probe=True):
         """Until the recorder's readers are matched, on the recorder's side, with every writer
         the graph shows on each topic (the probe's included): a writer matches a known reader
         at once, but a volatile message it sends before the reader has matched it back is not
-        delivered (the first 178 of 300 status messages of this test were lost once)."""
+        delivered (the first 178 of 300 status messages of this test were lost once).
+        ``with_probe``: create the probe's writers first (a probe writing /deploy/eval/result
+        would look like an evaluator to a planner)."""
         def ok():
             if not self.values:
                 return False
             matched = json.loads(self.values[-1]["matched_writers"])
             return all(matched.get(t.name, 0) >= len(self.probe.node.get_publishers_info_by_topic(t.name))
                        for t in topics)
-        for t in topics:
+        for t in topics if with_probe else ():
             self.probe.publisher(t)
         self.probe.spin_until(ok, timeout_s, "the recorder matched every writer")
 
