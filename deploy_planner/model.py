@@ -37,6 +37,12 @@ class ModelError(ValueError):
         self.document = document
 
 
+def wrap_deg(x: float) -> float:
+    """An angle [deg] in [0, 360): ``x % 360`` is 360.0 for tiny negative x (-1e-300 % 360)."""
+    y = x % 360.0
+    return 0.0 if y >= 360.0 else y
+
+
 def _finite(name: str, value) -> float:
     try:
         x = float(value)
@@ -89,7 +95,7 @@ class Orbit:
             raise ModelError("i", f"must be in [0, 180] deg, got {i}")
         object.__setattr__(self, "i", i)
         for name in ("raan", "argp", "nu"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name)) % 360.0)
+            object.__setattr__(self, name, wrap_deg(_finite(name, getattr(self, name))))
         if self.ltan_h is not None:
             lt = _finite("ltan_h", self.ltan_h)
             if not 0.0 <= lt < 24.0:
@@ -111,7 +117,7 @@ class Orbit:
             return self.raan
         from .astro.sun import ltan_to_raan
 
-        return math.degrees(ltan_to_raan(self.ltan_h, jd)) % 360.0
+        return wrap_deg(math.degrees(ltan_to_raan(self.ltan_h, jd)))
 
     def to_kep(self, body: CentralBody, jd: Optional[float] = None) -> np.ndarray:
         """Kernel layout [a km, e, i, raan, argp, nu rad] (RAAN from LTAN at jd if set)."""
@@ -143,7 +149,7 @@ class Satellite:
             raise ModelError("id", "must be a non-empty string")
         object.__setattr__(self, "mass", _positive("mass", self.mass))
         if self.slot is not None:
-            object.__setattr__(self, "slot", _finite("slot", self.slot) % 360.0)
+            object.__setattr__(self, "slot", wrap_deg(_finite("slot", self.slot)))
 
 
 @dataclass(frozen=True)

@@ -103,3 +103,10 @@ def test_overflowing_numbers_are_model_errors():
     with pytest.raises(ModelError) as exc:
         Orbit(10 ** 400)
     assert exc.value.field == "a"
+
+
+def test_tiny_negative_angles_wrap_into_the_circle():
+    """-1e-300 % 360 is 360.0 in floating point: a fuzzed raan decoded as 360 and re-encoded as 0."""
+    from deploy_planner.model import Orbit, wrap_deg
+    assert wrap_deg(-1e-300) == 0.0 and wrap_deg(-1e-14) < 360.0 and wrap_deg(720.5) == 0.5
+    assert Orbit(a=1.1, raan=-1e-300, argp=-5e-324).raan == 0.0

@@ -58,6 +58,8 @@ _SAMPLES = {
     "select": {"schema": "select@1", "run_id": "run-1", "plan_index": 0},
     "select@2": {"schema": "select@2", "run_id": "run-1", "policy": "knee", "request_id": "sel-1"},
     "cancel": {"schema": "cancel@1", "run_id": "*", "request_id": "cancel-1"},
+    "eval_problem": {"schema": "eval_problem@1", "run_id": "demo.0123456789abcdef.1-s0",
+                     "manifest": "{\"schema\":\"manifest@1\"}", "constraints": ""},
     "timeline": {"schema": "timeline@1", "run_id": "run-1", "manifest_id": "demo", "plan_index": 0,
                  "events": [
                      {"kind": "burn", "start": "2026-01-01T00:00:00.000Z",

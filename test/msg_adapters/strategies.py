@@ -6,7 +6,7 @@ from hypothesis import strategies as st
 from deploy_planner.astro.bodies import BODIES
 from deploy_planner.model import (Constraints, Leg, Manifest, Orbit, Plan, Release, Satellite,
                                   Timeline, TimelineEvent, Vehicle)
-from msg_adapters.messages import (Cancel, ErrorReport, EvalRequest, EvalResult, PlanSet, ProblemRef,
+from msg_adapters.messages import (Cancel, ErrorReport, EvalProblem, EvalRequest, EvalResult, PlanSet, ProblemRef,
                                    Selection, Status, TimelineMessage)
 from msg_adapters.schemas import EVENT_KINDS, RUN_STATES, SELECTION_POLICIES
 
@@ -158,6 +158,8 @@ def selections(draw):
 
 
 cancels = st.builds(Cancel, run_id=st.just("*") | ids, request_id=ids)
+eval_problems = st.builds(EvalProblem, run_id=ids, manifest=st.text(min_size=1, max_size=200),
+                          constraints=st.text(max_size=200))
 
 
 @st.composite
@@ -193,4 +195,5 @@ BY_SCHEMA = {
     "manifest": manifests(), "constraints": constraints(), "eval_request": eval_requests(),
     "eval_result": eval_results(), "plan": plan_sets(), "select": selections(),
     "timeline": timelines(), "status": statuses, "error": error_reports, "cancel": cancels,
+    "eval_problem": eval_problems,
 }

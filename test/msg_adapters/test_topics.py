@@ -16,8 +16,9 @@ def test_one_topic_per_schema():
 
 
 def test_latched_topics_are_those_of_design():
+    """DESIGN.md's four, and the planner's running-run documents (docs/operations.md)."""
     assert {n for n, t in TOPICS.items() if t.latched} == {
-        "/deploy/manifest", "/deploy/constraints", "/deploy/plan", "/deploy/timeline"}
+        "/deploy/manifest", "/deploy/constraints", "/deploy/plan", "/deploy/timeline", "/deploy/eval/problem"}
     assert all(t.qos["reliability"] == "reliable" for t in TOPICS.values())
 
 
