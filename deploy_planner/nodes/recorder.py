@@ -14,9 +14,8 @@ executor does not take them: a thread waits on all the subscriptions
 at once and only hands each message to a queue; a second thread writes the
 queue to the bag (the rosbag2 recorder's design). The subscriptions are
 reliable and KEEP_ALL (latched topics transient local, so the last message
-published before the recorder matched is recorded too), so a reliable writer
-cannot overwrite a sample the recorder has not acknowledged through the
-recorder's history.
+published before the recorder matched is recorded too): the recorder's own
+history never drops a message it has received.
 
 "Every message" means every message published on a recorded topic from the
 moment the recorder's reader is matched with its writer (volatile topics do
@@ -26,7 +25,11 @@ never silent: per writer GID from gaps in the publication sequence numbers,
 and from the middleware's message-lost event; both, per topic, go to
 /diagnostics (level WARN once any is lost) and into the bag's rosbag2
 ``custom_data`` (``messages_lost``, ``messages_lost_by_topic``,
-``dds_messages_lost``; docs/wire_formats.md, "Recordings").
+``sequence_gaps_by_topic``, ``dds_messages_lost_by_topic``; docs/wire_formats.md,
+"Recordings"). ``messages_before_match_by_topic`` counts what writers published
+before their first message reached the recorder; ``matched_writers`` on
+/diagnostics (per topic, the recorder's side of the match) tells a publisher when
+its messages will be recorded.
 
 Each message is written with its DDS reception time as log time and its source
 time as publish time. The writer flushes the open chunk every ``flush_period_s``
@@ -55,8 +58,7 @@ from std_msgs.msg import String
 from msg_adapters import topics as T
 
 from ..recording import BagWriter, bag_path
-from ._common import run
-from ._common import declare
+from ._common import declare, run
 from .direct import NeverScheduled
 
 #: Most messages / bytes held in memory before the bag is open (beyond: dropped and counted).

@@ -105,6 +105,8 @@ class ScanResult:
     """
 
     messages: List[BagMessage] = field(default_factory=list)
+    #: the serialised data of each of ``messages`` (as recorded: recover() copies it byte for byte)
+    raw: List[bytes] = field(default_factory=list)
     topics: Dict[str, Optional[dict]] = field(default_factory=dict)
     metadata: Optional[dict] = None
     complete: bool = False
@@ -135,6 +137,7 @@ def scan(path: Union[str, Path]) -> ScanResult:
                 raise BagError(f"message on unknown channel {rec.channel_id}")
             result.messages.append(BagMessage(ch.topic, message_text(rec.data), rec.log_time,
                                               qos[rec.channel_id]))
+            result.raw.append(bytes(rec.data))
 
     with open(path, "rb") as f:
         reader = StreamReader(f, emit_chunks=True, validate_crcs=False)
@@ -155,6 +158,7 @@ def scan(path: Union[str, Path]) -> ScanResult:
                         take(r)
                 except Exception as exc:  # noqa: BLE001 - a corrupt chunk ends the scan
                     del result.messages[before:]
+                    del result.raw[before:]
                     result.stopped = f"corrupt chunk: {exc}"
                     break
             elif isinstance(rec, Metadata):
@@ -190,6 +194,6 @@ def recover(src: Union[str, Path], dst: Union[str, Path], **writer_options) -> S
     with BagWriter(dst, custom_data=custom, flush_interval_s=None, **writer_options) as out:
         for topic, q in found.topics.items():
             out.add_topic(topic, q)
-        for m in found.messages:
-            out.write(m.topic, m.text, m.stamp_ns)
+        for m, data in zip(found.messages, found.raw):
+            out.write_serialized(m.topic, data, m.stamp_ns)
     return found

@@ -7,7 +7,7 @@ test/msg_adapters/test_fuzz.py. It goes to every /deploy/* topic (the union of t
 the planner, evaluator, scheduler and recorder) while all four run as processes. Then:
 each node is alive; each rejection a node reports is on /deploy/errors (one per document:
 planner - manifest, constraints, eval results; scheduler - plans, selections; evaluator -
-requests); a valid manifest is planned through the evaluator, its timeline made and a
+requests; and a valid plan it cannot schedule); a valid manifest is planned through the evaluator, its timeline made and a
 selection answered; the recorder's bag holds every message sent, byte for byte, and every
 message the test's probe received, and reports no loss.
 
@@ -199,6 +199,14 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
             else:
                 probe.publish(topic, item, ack_s=20)
             sent[topic.name].append(item)
+    # a valid plan that cannot be scheduled (a 30-million-day drift: the date overflows) once
+    # stopped the scheduler (OverflowError in the executor); now an error on /deploy/plan
+    doc = sample("plan")
+    doc["plans"][0]["releases"][0]["leg"]["durations"]["drift_wait"] = 3e7
+    unschedulable = json.dumps(doc)
+    msg_adapters.decode_plan(unschedulable)
+    probe.publish(T.PLAN, unschedulable)
+    sent[T.PLAN.name].append(unschedulable)
     print(f"corpus of {sum(map(len, sent.values()))} messages sent in {time.monotonic() - t0:.1f} s")
     # a writer of /deploy/eval/result looks like an evaluator to the planner
     probe.node.destroy_publisher(probe.pubs.pop(T.EVAL_RESULT.name))
@@ -208,7 +216,7 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
         for item in sent[name]:
             text = _received_as_text(item)
             if item is not sent[name][7] and (node != "evaluator" or _evaluator_reports(text)):
-                expected[node, name] += 1
+                expected[node, name] += 1  # the unschedulable plan is reported too
 
     def got_errors():
         return Counter((e.node, e.topic) for e in docs.errors()[errors_before:]

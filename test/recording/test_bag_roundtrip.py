@@ -223,3 +223,33 @@ def test_metadata_yaml_is_rosbag2_form(bag, tmp_path):
                  if t["topic_metadata"]["name"] == "/deploy/manifest")
     assert topic["topic_metadata"]["offered_qos_profiles"][0]["durability"] == "transient_local"
     assert json.loads(json.dumps(info))  # plain data only
+
+
+def test_serialized_messages_are_stored_as_received(tmp_path):
+    """What a recorder takes from DDS is stored byte for byte, read back leniently, and copied
+    unchanged by recover(); the custom data added before close is in the metadata."""
+    from deploy_planner.recording import recover, scan
+
+    import struct
+
+    def cdr(data: bytes) -> bytes:
+        return b"\x00\x01\x00\x00" + struct.pack("<I", len(data) + 1) + data + b"\x00"
+    raw = [cdr(b'{"a":1}'), cdr(b"a\xffb"), cdr(b"nul\x00inside"), b"\x00\x01",
+           b"\x00\x01\x00\x00" + struct.pack("<I", 0xFFFFFFF0) + b"ab\x00"]
+    src = tmp_path / "raw.mcap"
+    with BagWriter(src) as w:
+        w.add_topic("/deploy/status")
+        for k, data in enumerate(raw):
+            w.write_serialized("/deploy/status", data, 1_000 + k, publish_ns=10 + k)
+        w.update_custom_data({"messages_lost": 0})
+    with BagReader(src) as r:
+        assert [m.text for m in r] == ['{"a":1}', "a\ufffdb", "nul\x00inside", "", "ab"]
+        assert r.metadata()["custom_data"]["messages_lost"] == "0"
+    from mcap.reader import make_reader
+    with open(src, "rb") as f:
+        assert [(m.data, m.publish_time) for _, _, m in make_reader(f).iter_messages()] == \
+            [(d, 10 + k) for k, d in enumerate(raw)]
+    dst = tmp_path / "copy.mcap"
+    found = recover(src, dst)
+    assert found.raw == raw
+    assert scan(dst).raw == raw
