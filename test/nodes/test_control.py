@@ -24,12 +24,14 @@ from .helpers import scenario, texts
 NODES = ("planner", "evaluator_1", "scheduler")
 
 
-def _start(nodes, probe):
+def _start(nodes, probe, bag=None):
     nodes.start("planner", params={"evaluator_wait_s": 10.0})
     nodes.start("evaluator", name="evaluator_1")
     nodes.start("scheduler")
-    probe.wait_readers(T.MANIFEST, list(NODES), 60)
-    probe.wait_readers(T.CANCEL, ["planner"], 30)
+    if bag is not None:
+        nodes.start("recorder", params={"bag_path": str(bag), "flush_period_s": 0.2})
+    probe.wait_readers(T.MANIFEST, list(NODES) + (["recorder"] if bag else []), 60)
+    probe.wait_readers(T.CANCEL, ["planner"] + (["recorder"] if bag else []), 30)
     probe.wait_writers(T.EVAL_RESULT, ["evaluator_1"], 30)
 
 
@@ -171,9 +173,9 @@ def test_new_constraints_start_no_run(nodes, probe):
     assert [p["manifest_id"] for p in probe.docs(T.PLAN.name)] == ["m1", "m2"]
 
 
-def _huge_running_and_small_queued(nodes, probe):
+def _huge_running_and_small_queued(nodes, probe, bag=None):
     """A run with a budget of hours, running, and a small one queued behind it: their run ids."""
-    _start(nodes, probe)
+    _start(nodes, probe, bag)
     _publish(probe, *scenario(20, 10000, manifest_id="huge"))
     probe.spin_until(lambda: any(d["state"] == "running" and d["generation"] >= 2
                                  for d in _statuses(probe, prefix="huge.")), 90, "the huge run running")
@@ -197,8 +199,9 @@ def test_cancel_the_running_run_then_the_next_is_planned(nodes, probe):
 
 
 @pytest.mark.timeout(360)
-def test_cancel_a_queued_run_an_unknown_one_and_all(nodes, probe):
-    huge, small = _huge_running_and_small_queued(nodes, probe)
+def test_cancel_a_queued_run_an_unknown_one_and_all(nodes, probe, tmp_path):
+    bag = tmp_path / "control.mcap"
+    huge, small = _huge_running_and_small_queued(nodes, probe, bag)
     out = _ops(nodes.env, "cancel", small, "--timeout", "60")
     assert out.returncode == 0 and out.stdout.strip() == f"run {small}: aborted", _describe(out)
     probe.spin_until(lambda: small in _terminal(probe), 10, "the small run's status at the probe")
@@ -218,3 +221,9 @@ def test_cancel_a_queued_run_an_unknown_one_and_all(nodes, probe):
     probe.spin_for(0.5)
     assert _terminal(probe) == {huge: ["aborted"], small: ["aborted"]}
     assert not probe.got[T.PLAN.name]
+    # the recorder records /deploy/cancel (it subscribes to every topic of msg_adapters.topics)
+    assert nodes.stop("recorder") == 0
+    from deploy_planner.recording import BagReader
+    with BagReader(bag) as reader:
+        cancels = [m.text for m in reader if m.topic == T.CANCEL.name]
+    assert len(cancels) == 4 and Counter(cancels) == Counter(probe.got[T.CANCEL.name])
