@@ -25,8 +25,11 @@ from .evaluation import MAX_WIDTH
 #: Longest raw text kept in an error@1 report.
 RAW_LIMIT = 1024
 
-ID = {"type": "string", "minLength": 1, "maxLength": 128, "pattern": "^[^\\u0000-\\u001f\\u007f]+$"}
-NAME = {"type": "string", "minLength": 1, "maxLength": 64, "pattern": "^[a-z][a-z0-9_]*$"}
+#: 1..128 characters, none a control character. Not "...+$": Python's re (jsonschema's) lets "$"
+#: match before a final newline, so "demo\n" passed; "(?![\s\S])" is the end in every dialect.
+ID = {"type": "string", "minLength": 1, "maxLength": 128,
+      "pattern": "^[^\\u0000-\\u001f\\u007f]+(?![\\s\\S])"}
+NAME = {"type": "string", "minLength": 1, "maxLength": 64, "pattern": "^[a-z][a-z0-9_]*(?![\\s\\S])"}
 EPOCH = {"type": "string", "minLength": 4, "maxLength": 40}
 NUMBER = {"type": "number"}
 POSITIVE = {"type": "number", "exclusiveMinimum": 0}
