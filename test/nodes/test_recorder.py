@@ -191,10 +191,11 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
         assert probe.publisher(T.STATUS).wait_for_all_acked(Duration(seconds=60))
         probe.publish(T.STATUS, _status(-1))  # a gap in the sequence shows at the next message
 
-        def both_counted():
+        def both_counted():  # the two counts see the same samples; the event may lag
             last = diag.values[-1] if diag.values else {}
-            return all(json.loads(last.get(k, "{}")) for k in ("sequence_gaps_by_topic",
-                                                                 "dds_messages_lost_by_topic"))
+            gaps, dds = (json.loads(last.get(k, "{}")) for k in ("sequence_gaps_by_topic",
+                                                                  "dds_messages_lost_by_topic"))
+            return bool(gaps) and gaps == dds
         try:
             probe.spin_until(both_counted, 60, "the loss on the recorder's /diagnostics")
         except AssertionError as exc:
