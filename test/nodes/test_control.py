@@ -4,7 +4,8 @@ commands (select, publish, watch, cancel) against them.
 Each selection gets its own answer (also two at once), a selection past the front fails with
 the scheduler's reason; ``watch`` after ``publish`` shows the new run, never the previous
 timeline; new constraints start no run; ``cancel`` aborts a running run with a huge budget (the
-next manifest is planned), a queued one, or all, each ending in exactly one ``aborted``.
+next manifest is planned), a queued one, or all, each ending in exactly one ``aborted``, and the
+recorder records the cancels; a request that reaches no answering node fails and says so.
 """
 import json
 import re
@@ -227,3 +228,18 @@ def test_cancel_a_queued_run_an_unknown_one_and_all(nodes, probe, tmp_path):
     with BagReader(bag) as reader:
         cancels = [m.text for m in reader if m.topic == T.CANCEL.name]
     assert len(cancels) == 4 and Counter(cancels) == Counter(probe.got[T.CANCEL.name])
+
+
+@pytest.mark.timeout(240)
+def test_requests_that_reach_no_answering_node_fail_saying_so(nodes, probe):
+    out = _ops(nodes.env, "select", "0", "--timeout", "6")  # no node set at all
+    assert out.returncode == 1, _describe(out)
+    assert "the selection did not reach the scheduler: no node both reads /deploy/select" in out.stderr
+    nodes.start("scheduler")
+    probe.wait_readers(T.SELECT, ["scheduler"], 60)
+    out = _ops(nodes.env, "select", "knee", "--timeout", "30")  # reaches it: its own reason
+    assert out.returncode == 1 and "rejected by scheduler: $.run_id: no plan has been received yet" \
+        in out.stderr, _describe(out)
+    out = _ops(nodes.env, "cancel", "--all", "--timeout", "6")  # no planner
+    assert out.returncode == 1, _describe(out)
+    assert "the request did not reach the planner: no node both reads /deploy/cancel" in out.stderr
