@@ -210,8 +210,8 @@ class NodeSet:
         T = self.T
         n_c = len(self.status)
         self._publish(T.CONSTRAINTS, msg_adapters.encode(constraints))
-        # new constraints re-plan the previous manifest (docs/operations.md): let that run end
-        # first, so that it is neither timed nor counted
+        # constraints start no run (docs/operations.md, queue policy); a run still going (there
+        # was an implicit re-plan until the control verbs) is let end first, neither timed nor counted
         t_c = time.monotonic()
 
         def replan_done():
