@@ -99,7 +99,7 @@ class Session:
             return all(n in readers for n in others if not console(n))
         return self.spin_until(_held_for(complete, settle_s), timeout_s)
 
-    def publish(self, topic: T.Topic, text: str, ack_timeout_s: float = 5.0) -> bool:
+    def publish(self, topic: T.Topic, text: str, ack_timeout_s: float = 10.0) -> bool:
         """Publish and wait until every matched reader acknowledged it (reliable QoS).
 
         The first publish on a volatile topic waits (within ``ack_timeout_s``) until this

@@ -32,6 +32,17 @@
     <participant profile_name="deploy_planner_loopback_participant" is_default_profile="true">
       <rtps>
         <builtin>
+          <!-- a SIGKILLed process leaves no goodbye: its readers stay matched (and a reliable
+               publish waiting for every ack waits for them) until its lease ends. Fast DDS's
+               default is 20 s; on one machine 5 s, with an announcement every second, is ample -->
+          <discovery_config>
+            <leaseDuration>
+              <sec>5</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>1</sec>
+            </leaseAnnouncement>
+          </discovery_config>
           <!-- a unicast metatraffic locator and no multicast one: no multicast socket (it would be
                bound to 0.0.0.0); the port is the participant's own -->
           <metatrafficUnicastLocatorList>

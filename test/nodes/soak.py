@@ -83,6 +83,7 @@ class Soak:
         self._recorder_up = True
         self.t0 = time.monotonic()
         self._deck: List[str] = []
+        self._dead_recorder: set = set()
         self._n = 0
         self._pending_selects: Dict[str, float] = {}
         self._pending_cancels: Dict[str, str] = {}
@@ -102,12 +103,19 @@ class Soak:
             if now >= end:
                 return
 
+    def _recorder_readers(self) -> set:
+        """Endpoint GIDs of the recorder's readers of /deploy/status (a new process, new GIDs)."""
+        return {bytes(i.endpoint_gid) for i in self.probe.node.get_subscriptions_info_by_topic(T.STATUS.name)
+                if i.node_name == "recorder"}
+
     def _watch_recorder(self, now: float) -> None:
-        readers = {i.node_name for i in self.probe.node.get_subscriptions_info_by_topic(T.STATUS.name)}
-        up = "recorder" in readers
-        if up and not self._recorder_up and self.outages and self.outages[-1][1] is None:
+        """Close the open outage when a recorder reader the graph did not show at the kill appears:
+        a SIGKILLed participant stays in the graph until its lease ends."""
+        if self._recorder_up or not self.outages or self.outages[-1][1] is not None:
+            return
+        if self._recorder_readers() - self._dead_recorder:
             self.outages[-1][1] = now + MATCH_MARGIN_S
-        self._recorder_up = up
+            self._recorder_up = True
 
     def docs(self, topic) -> List[dict]:
         return self.probe.docs(topic.name)
@@ -180,6 +188,7 @@ class Soak:
         self.fig.kills[label] += 1
         if label == "recorder":
             self.outages.append([time.monotonic() - FLUSH_PERIOD_S - 0.5, None])
+            self._dead_recorder = self._recorder_readers()
             self._recorder_up = False
 
     # -- the run ------------------------------------------------------------------------
@@ -244,11 +253,14 @@ class Soak:
         fig.restarts = dict(collections.Counter(re.findall(r"restarted (\S+) \(restart", log)))
         in_bags: Dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
         paths = sorted(self.bag_dir.glob("**/*.mcap"))
+        reported: Dict[str, int] = collections.Counter()
         for path in paths:
             messages = read_truncated(path)
             fig.bags[path.name] = len(messages)
             for m in messages:
                 in_bags[m.topic][m.text] += 1
+            for topic, n in _reported_losses(path).items():
+                reported[topic] += n
         for name, seen in self.seen_at.items():
             missing = collections.Counter(t for _, t in seen) - in_bags[name]
             outage = other = 0
@@ -261,8 +273,28 @@ class Soak:
                         other += 1
                         fig.lost.append({"topic": name, "seen_s": round(at - self.t0, 2), "text": text[:120]})
             fig.per_topic[name] = {"seen": len(seen), "in_bags": sum(in_bags[name].values()),
-                                   "missing_in_recorder_outage": outage, "missing_otherwise": other}
+                                   "missing_in_recorder_outage": outage, "missing_otherwise": other,
+                                   "reported_by_recorder": reported[name]}
         return fig
+
+
+def _reported_losses(path) -> Dict[str, int]:
+    """Per topic, what a closed bag's recorder reported it could not record: messages lost
+    (sequence gaps, DDS message-lost events) and messages a writer published before its first
+    one reached the recorder (bag metadata custom_data; a killed recorder's bag has none)."""
+    from deploy_planner.recording import BagError, BagReader
+
+    try:
+        with BagReader(path) as reader:
+            meta = reader.metadata() or {}
+    except (BagError, Exception):  # noqa: BLE001 - a killed bag has no summary to read
+        return {}
+    custom = meta.get("custom_data") or {}
+    out: Dict[str, int] = collections.Counter()
+    for key in ("messages_lost_by_topic", "messages_before_match_by_topic"):
+        for topic, n in json.loads(custom.get(key) or "{}").items():
+            out[topic] += int(n)
+    return out
 
 
 def run_soak(up, probe, tmp_path, duration_s: float, kill_every_s: float, seed: int = 20261221) -> Figures:

@@ -13,8 +13,10 @@ def _check(fig):
     assert fig.valid_manifests
     wrong = {mid: states for mid, states in fig.terminal.items() if len(states) != 1}
     assert not wrong, f"valid manifests without exactly one terminal status: {wrong}"
-    lost = {t: v for t, v in fig.per_topic.items() if v["missing_otherwise"]}
-    assert not lost, f"messages missing from the bags outside recorder outages: {lost}"
+    # outside a recorder outage, a message may be missing only if the recorder reported it (lost,
+    # or published by a writer before the recorder matched it: a node restarted by the soak)
+    silent = {t: v for t, v in fig.per_topic.items() if v["missing_otherwise"] > v["reported_by_recorder"]}
+    assert not silent, f"messages missing from the bags, not in an outage and not reported: {silent}"
     assert fig.selects["unanswered"] <= fig.kills["scheduler"], fig.selects
     assert fig.cancels["ended otherwise"] == 0, fig.cancels
     assert sum(fig.restarts.values()) == sum(fig.kills.values()), (fig.restarts, fig.kills)
