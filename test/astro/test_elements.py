@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from deploy_planner.astro import elements as el
@@ -192,6 +192,7 @@ def orbits(draw):
 
 @settings(max_examples=300, deadline=None)
 @given(orbits())
+@example(np.array([6.6e+03, 0.0, 1.0e-11, 2.0, 0.0, 1.0]))
 def test_property_round_trips(kep):
     rv = el.kep_to_cart(MU, kep)
     k2 = el.cart_to_kep(MU, rv)
@@ -200,12 +201,15 @@ def test_property_round_trips(kep):
     k3 = el.mee_to_kep(m)
     for x in (rv, k2, m, m2, k3):
         assert np.all(np.isfinite(x))
-    # states tolerate the folding of e, sin i below 1e-11 into the conventions
-    assert_same_state(rv, el.kep_to_cart(MU, k2), 1e-11)
-    assert_same_state(rv, el.mee_to_cart(MU, m), 1e-11)
-    assert_same_state(rv, el.mee_to_cart(MU, m2), 1e-11)
-    assert_same_state(rv, el.kep_to_cart(MU, k3), 1e-11)
-    assert_same_state(rv, el.kep_to_cart(MU, el.mee_to_kep(m2)), 1e-11)
+    # states tolerate the folding of e, sin i below E_TOL, I_TOL (1e-11) into the conventions:
+    # folding an inclination just under I_TOL moves position and velocity by up to about twice
+    # that, relative (hypothesis found i = 1e-11 with 1.53e-11)
+    tol = 2.5 * max(el.E_TOL, el.I_TOL)
+    assert_same_state(rv, el.kep_to_cart(MU, k2), tol)
+    assert_same_state(rv, el.mee_to_cart(MU, m), tol)
+    assert_same_state(rv, el.mee_to_cart(MU, m2), tol)
+    assert_same_state(rv, el.kep_to_cart(MU, k3), tol)
+    assert_same_state(rv, el.kep_to_cart(MU, el.mee_to_kep(m2)), tol)
 
 
 @settings(max_examples=300, deadline=None)
