@@ -59,7 +59,29 @@ class Session:
         match; a latched document published in between never reaches the unmatched readers
         once the console exits."""
         pub = self.publisher(topic)
-        return pub.get_subscription_count() >= len(self.node.get_subscriptions_info_by_topic(topic.name))
+        return (self.endpoints_known()
+                and pub.get_subscription_count() >= len(self.node.get_subscriptions_info_by_topic(topic.name)))
+
+    def endpoints_known(self) -> bool:
+        """Every node the graph names (consoles aside) shows an endpoint besides /rosout.
+
+        Node names reach a console before the endpoints of their participant do: a recorder
+        the graph names but whose readers are not listed yet is not counted among a topic's
+        readers, and a volatile request published then never reaches it (the probable cause,
+        not observed directly, of a bag with 3 of the 4 cancels test_control sent, at load
+        average 10)."""
+        me = self.node.get_name()
+        for name, ns in self.node.get_node_names_and_namespaces():
+            if name == me or name.startswith(("deploy_ops", "_")):
+                continue
+            try:
+                endpoints = (self.node.get_subscriber_names_and_types_by_node(name, ns)
+                             + self.node.get_publisher_names_and_types_by_node(name, ns))
+            except Exception:  # noqa: BLE001 - the node left the graph in between
+                continue
+            if not any(topic != "/rosout" for topic, _ in endpoints):
+                return False
+        return True
 
     def wait_for_readers(self, topic: T.Topic, timeout_s: float, count: int = 1) -> bool:
         """Wait until ``count`` readers are matched, and every reader the graph shows (the
