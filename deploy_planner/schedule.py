@@ -49,13 +49,23 @@ def _leg_events(leg: Leg, jd_start: float, sat_id) -> List[TimelineEvent]:
     return out
 
 
+#: Rounding of the plan's epochs, ISO strings with milliseconds, plus the float error of a JD [d].
+ROUNDING_DAYS = 2e-3 / 86400.0
+
+
 def timeline(plan: Plan, start_epoch: str, plan_index: int = 0) -> Timeline:
     """Dated events of ``plan`` for a mission starting at ``start_epoch`` (UTC ISO)."""
     events: List[TimelineEvent] = []
     jd_prev = iso_to_jd(start_epoch)
     for rel in plan.releases:
         jd_rel = iso_to_jd(rel.epoch)
-        events += _leg_events(rel.leg, jd_rel - rel.leg.duration, rel.satellite_id)
+        jd_leg = jd_rel - rel.leg.duration
+        if 0.0 < jd_prev - jd_leg < ROUNDING_DAYS:
+            # the release epochs are millisecond ISO strings: a leg computed back from its
+            # release can start up to a millisecond before the previous release (a burn at
+            # ...02:07:11.166Z after a release at ...02:07:11.167Z, rejected by timeline@2)
+            jd_leg = jd_prev
+        events += _leg_events(rel.leg, jd_leg, rel.satellite_id)
         arrival = asdict(rel.arrival)
         events.append(TimelineEvent("release", rel.epoch, rel.epoch, rel.satellite_id,
                                     {"elements": {k: v for k, v in arrival.items() if v is not None},

@@ -18,6 +18,8 @@ import time
 from typing import Callable, Iterator, Optional
 
 LOCK_NAME = ".deploy_planner_compile.lock"
+#: Longest wait for another process's compile [s] (an empty cache took 114-379 s here).
+LOCK_WAIT_S = float(os.environ.get("DEPLOY_PLANNER_LOCK_WAIT_S", "900"))
 
 
 @contextlib.contextmanager
@@ -28,16 +30,29 @@ def compile_lock(log: Optional[Callable[[str], None]] = None) -> Iterator[float]
     os.makedirs(directory, exist_ok=True)
     t0 = time.perf_counter()
     with open(os.path.join(directory, LOCK_NAME), "a+") as handle:
-        try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
+        held = _try_lock(handle)
+        if not held:
             if log is not None:
                 log("waiting for another process that is compiling or loading the kernels")
-            fcntl.flock(handle, fcntl.LOCK_EX)
+            deadline = time.monotonic() + LOCK_WAIT_S
+            while not held and time.monotonic() < deadline:
+                time.sleep(0.2)
+                held = _try_lock(handle)
+            if not held and log is not None:  # a hung holder must not stop this process
+                log(f"the kernel lock was not released within {LOCK_WAIT_S:g} s; going on without it")
         try:
             yield time.perf_counter() - t0
         finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
+            if held:
+                fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def _try_lock(handle) -> bool:
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return True
+    except BlockingIOError:
+        return False
 
 
 def compile_kernels(log: Optional[Callable[[str], None]] = None) -> float:

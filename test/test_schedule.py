@@ -26,3 +26,26 @@ def test_timeline_events_contiguous_and_releases_at_plan_epochs():
     assert [e.start for e in rel] == [r.epoch for r in plan.releases]
     assert rel[0].details["elements"]["raan"] == plan.releases[0].arrival.raan
     assert abs(iso_to_jd(tl.events[-1].end) - man.start_jd - plan.duration) < 2e-7
+
+
+def test_timelines_of_a_recorded_front_decode():
+    """Every plan of the recorded demo front schedules to a valid timeline@2. The plan's epochs
+    are millisecond strings, and a leg computed back from its release started up to 1 ms before
+    the previous release: 7 of these 13 timelines were rejected ('events must be sorted by
+    start epoch'), also by the consoles reading the live scheduler."""
+    import os
+
+    import msg_adapters
+    from deploy_planner.recording import read_truncated
+
+    bag = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags",
+                       "seed000_4_4_1_leo6_demo.mcap")
+    messages = read_truncated(bag)
+    plans = next(msg_adapters.decode_plan(m.text) for m in messages if m.topic == "/deploy/plan")
+    manifest = next(msg_adapters.decode_manifest(m.text) for m in messages if m.topic == "/deploy/manifest")
+    assert len(plans.plans) == 13
+    for k, plan in enumerate(plans.plans):
+        tl = timeline(plan, manifest.start_epoch, plan_index=k)
+        text = msg_adapters.encode(msg_adapters.TimelineMessage(run_id=plans.run_id, manifest_id=plans.manifest_id,
+                                                                timeline=tl))
+        assert msg_adapters.decode_timeline(text).timeline == tl

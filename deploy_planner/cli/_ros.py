@@ -3,6 +3,7 @@ latched publishing that outlives nothing, bounded spinning. Imports rclpy."""
 from __future__ import annotations
 
 import contextlib
+import json
 import time
 from typing import Callable, Dict, Iterator, List, Optional
 
@@ -30,6 +31,7 @@ class Session:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._pubs: Dict[str, object] = {}
+        self.unreadable: Dict[str, int] = {}
         self._settled = set()  # volatile topics whose readers publish() has let settle
 
     def publisher(self, topic: T.Topic):
@@ -38,9 +40,16 @@ class Session:
         return self._pubs[topic.name]
 
     def subscribe(self, topic: T.Topic, callback: Callable[[str], None], depth: int = 1000):
+        """``callback(text)`` for each document on ``topic`` that :func:`readable` accepts
+        (others are counted in ``self.unreadable``: any participant can publish anything)."""
         profile = dict(topic.qos, depth=depth)
-        return self.node.create_subscription(String, topic.name, lambda m: callback(m.data),
-                                             T.to_rclpy(profile))
+
+        def on_message(m) -> None:
+            if readable(topic, m.data):
+                callback(m.data)
+            else:
+                self.unreadable[topic.name] = self.unreadable.get(topic.name, 0) + 1
+        return self.node.create_subscription(String, topic.name, on_message, T.to_rclpy(profile))
 
     def spin_until(self, done: Callable[[], bool], timeout_s: float) -> bool:
         """Spin until ``done()`` or the timeout; returns ``done()``."""
@@ -174,6 +183,26 @@ class Session:
         self.executor.shutdown(timeout_sec=1.0)
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.context)
+
+
+def readable(topic: T.Topic, text: str) -> bool:
+    """Whether a console can use ``text`` from ``topic``: it decodes as the topic's document
+    (for /deploy/plan, whose documents can be large and are decoded where they are used, a JSON
+    object carrying the plan schema, a run id and a list of plans)."""
+    import msg_adapters
+
+    if topic.name == T.PLAN.name:
+        try:
+            doc = json.loads(text)
+        except (ValueError, RecursionError):
+            return False
+        return (isinstance(doc, dict) and str(doc.get("schema", "")).startswith("plan@")
+                and isinstance(doc.get("run_id"), str) and isinstance(doc.get("plans"), list))
+    try:
+        msg_adapters.decode(text, expected=topic.schema)
+    except msg_adapters.DecodeError:
+        return False
+    return True
 
 
 def _held_for(condition: Callable[[], bool], settle_s: float) -> Callable[[], bool]:

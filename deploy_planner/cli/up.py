@@ -3,7 +3,8 @@ scheduler, recorder.
 
 ``deploy-ops up [--evaluators N] [--bag-dir DIR] [--no-recorder] [-p NODE:NAME:=VALUE ...]
 [--no-respawn] [--respawn-delay S] [--max-restarts K]`` runs until Ctrl-C (or SIGTERM),
-then stops every child with SIGINT (SIGKILL after a grace period). A child that exits is
+then stops the children with SIGTERM (SIGKILL after a grace period): the planner first (a
+run in progress ends ``aborted``), then the evaluators and the scheduler, the recorder last. A child that exits is
 restarted (like ROS 2 launch's ``respawn``), with exponential backoff from
 ``--respawn-delay`` and at most ``--max-restarts`` restarts within a minute; past that
 it is left stopped and the other nodes keep serving (deploy_planner.nodes.supervisor).
@@ -95,7 +96,8 @@ def supervisor(args, on_event=None, env=None, log_dir=None, popen_kwargs=None):
         out = None
         if log_dir is not None:
             out = open(os.path.join(log_dir, f"{label}.log"), "ab")  # noqa: SIM115 - lives with the child
-        children.append(Child(label, argv, policy(args), env=env, stdout=out))
+        stage = {"planner": 0, "recorder": 2}.get(label, 1)  # the recorder last: it records the others
+        children.append(Child(label, argv, policy(args), env=env, stdout=out, stop_stage=stage))
     return Supervisor(children, on_event=on_event or (lambda line: print(line, flush=True)),
                       popen_kwargs=popen_kwargs)
 

@@ -135,6 +135,7 @@ def spin_and_close(make_nodes: Callable[[], Iterable], make_executor: Callable[[
     publish (the planner's ``aborted`` status of a run cut short) and log."""
     stop = stop if stop is not None else threading.Event()
     nodes = []
+    executor = None
     try:
         for node in make_nodes():
             nodes.append(node)
@@ -149,6 +150,8 @@ def spin_and_close(make_nodes: Callable[[], Iterable], make_executor: Callable[[
         pass
     finally:
         ignore_signals()
+        if executor is not None:  # no callback may run while (or after) its node closes
+            executor.shutdown(timeout_sec=5.0)
         for node in reversed(nodes):
             close = getattr(node, "close", None)
             try:

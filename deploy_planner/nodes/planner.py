@@ -233,9 +233,9 @@ class PlannerNode(Node):
                     self.dispatcher.cancel()
             self._queue.append(job)
             self._wake.notify_all()
-        for old in dropped:
+        for old in dropped:  # executor thread: no waiting for acknowledgements here
             self._bind(old)
-            self._status(old.run_id, "aborted", 0, 0, 0, None, None)
+            self._status(old.run_id, "aborted", 0, 0, 0, None, None, ack=False)
 
     def _on_result(self, msg: String) -> None:
         try:
@@ -394,8 +394,11 @@ class PlannerNode(Node):
         if hv is not None and not (hv == hv and hv >= 0.0 and hv != float("inf")):
             hv = None
         with self._lock:  # the cancel@1 this status answers, if any (kept until the terminal one)
-            rid = self._cancel_requests.pop(run_id, None) if state in ("finished", "aborted") else None
-            if state in ("finished", "aborted"):
+            terminal = state in ("finished", "aborted")
+            if terminal and self._last_ended[0] == run_id:
+                return  # one terminal status per run (shutdown may race the worker)
+            rid = self._cancel_requests.pop(run_id, None) if terminal else None
+            if terminal:
                 self._last_ended = (run_id, state)
         st = msg_adapters.Status(run_id=run_id, state=state, generation=int(generation),
                                  evaluations=int(evaluations), front_size=int(front_size),
@@ -442,6 +445,12 @@ class PlannerNode(Node):
         with self._wake:
             queued = list(self._queue)
             self._queue.clear()
+            stuck = self._running if self._worker.is_alive() else None
+            if stuck is not None and stuck.run_id == self._last_ended[0]:
+                stuck = None  # its terminal status is out already
+        if stuck is not None:  # a generation evaluated in-process outlasted the join
+            self.get_logger().warning(f"run {stuck.run_id}: still computing at shutdown; ended aborted")
+            self._final_status(stuck, "aborted")
         for job in queued:
             self._final_status(job, "aborted")
 

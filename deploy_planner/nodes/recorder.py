@@ -109,7 +109,11 @@ class LossCounter:
         return sum(self.lost.values())
 
 
-_TOKEN = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*"|[{}\[\]:,]')
+#: A JSON string, terminated (group 1 is the closing quote) or not (a string without its
+#: closing quote within the window), or a structural character. Matching an unterminated
+#: string to the window's end once, instead of failing and retrying at each later quote, keeps
+#: the scan linear: '{' + '"\\' * 32000 took about 30 s with a pattern that required the quote.
+_TOKEN = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*(")?|[{}\[\]:,]')
 
 
 def manifest_id(text: str, window: int = ID_WINDOW) -> Optional[str]:
@@ -121,6 +125,8 @@ def manifest_id(text: str, window: int = ID_WINDOW) -> Optional[str]:
     for m in _TOKEN.finditer(text, 0, min(len(text), window)):
         tok = m.group()
         c = tok[0]
+        if c == '"' and m.group(1) is None:
+            return None  # unterminated within the window
         if c in "{[":
             if depth == 0 and c != "{":
                 return None

@@ -15,8 +15,8 @@ policy says ``restart_on_success=False``. Children run with ``DEPLOY_PLANNER_SUP
 :func:`deploy_planner.nodes._common.die_with_parent` then makes them stop when the
 supervisor dies, so a SIGKILLed supervisor leaves no node behind. Every change is reported to ``on_event``
 (one line of text) and the whole state is available as :meth:`Supervisor.report`
-(the ``up`` verb publishes it on /diagnostics). Stopping sends SIGINT to every child
-and SIGKILL to those still running after a grace period.
+(the ``up`` verb publishes it on /diagnostics). Stopping sends SIGTERM to every child
+and SIGKILL to those still running after a grace period, stage by stage.
 """
 from __future__ import annotations
 
@@ -57,6 +57,7 @@ class Child:
     policy: RestartPolicy = field(default_factory=RestartPolicy)
     env: Optional[Dict[str, str]] = None
     stdout: Optional[object] = None
+    stop_stage: int = 0
     process: Optional[subprocess.Popen] = None
     state: str = STOPPED
     started_at: float = 0.0
@@ -145,23 +146,33 @@ class Supervisor:
                 for c in self.children]
 
     def stop(self, grace_s: float = 10.0) -> Dict[str, Optional[int]]:
-        """SIGINT every running child, SIGKILL those still running after ``grace_s``;
-        returns each child's exit code."""
-        live = [c for c in self.children if c.process is not None and c.process.poll() is None]
-        for c in live:
-            try:
-                c.process.send_signal(signal.SIGINT)
-            except ProcessLookupError:
-                pass
-        deadline = time.monotonic() + grace_s
-        for c in live:
-            try:
-                c.process.wait(timeout=max(0.1, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
-                self.on_event(f"{c.label} did not stop within {grace_s:g} s; killed")
-                c.process.kill()
-                c.process.wait(timeout=5)
+        """Stop the children stage by stage (:attr:`Child.stop_stage`, lowest first: the
+        producers before the recorder that records them): SIGTERM to each running child of a
+        stage, SIGKILL to those still running after ``grace_s``; returns each exit code.
+        SIGTERM, not SIGINT: a Python child that has not installed its handler yet (still
+        importing) ends silently on SIGTERM, and with a KeyboardInterrupt traceback on SIGINT."""
+        for stage in sorted({c.stop_stage for c in self.children}):
+            live = [c for c in self.children if c.stop_stage == stage and c.process is not None
+                    and c.process.poll() is None]
+            for c in live:
+                try:
+                    c.process.send_signal(signal.SIGTERM)
+                except ProcessLookupError:
+                    pass
+            deadline = time.monotonic() + grace_s
+            for c in live:
+                try:
+                    c.process.wait(timeout=max(0.1, deadline - time.monotonic()))
+                except subprocess.TimeoutExpired:
+                    self.on_event(f"{c.label} did not stop within {grace_s:g} s; killed")
+                    c.process.kill()
+                    try:
+                        c.process.wait(timeout=5)
+                    except subprocess.TimeoutExpired:
+                        self.on_event(f"{c.label} did not end after SIGKILL (pid {c.pid})")
         for c in self.children:
             if c.state in (RUNNING, WAITING):
                 c.state = STOPPED
+            if c.stdout is not None and hasattr(c.stdout, "close"):
+                c.stdout.close()
         return {c.label: (None if c.process is None else c.process.returncode) for c in self.children}

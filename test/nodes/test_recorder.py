@@ -48,6 +48,11 @@ def test_manifest_id_of_hostile_text_is_bounded():
     assert manifest_id('{"id": "early", "x": ' + "[" * 10_000 + "]" * 10_000 + "}") == "early"
     assert manifest_id("[" * 100_000) is None
     assert manifest_id('{"a":' * 100_000) is None
+    # unterminated strings: one match to the window's end (the pattern that required the closing
+    # quote retried at every later quote: about 30 s for this text, measured by extrapolation)
+    assert manifest_id("{" + '"\\' * 32_000) is None
+    assert manifest_id('{"id": "no end') is None and manifest_id('{"id": "x\\') is None
+    assert manifest_id('{"k": "a\\"b", "id": "ok"}') == "ok"
     assert manifest_id('{"id": "\\ud800"}') == "\ud800"  # named, never written to the path as-is
     assert manifest_id('{"id": "x' + "y" * 10_000_000) is None
 

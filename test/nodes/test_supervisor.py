@@ -59,9 +59,9 @@ def test_restart_limit_leaves_a_crashing_child_stopped():
         sup.stop(grace_s=5.0)
 
 
-def test_stop_kills_a_child_that_ignores_sigint():
+def test_stop_kills_a_child_that_ignores_sigterm():
     stubborn = [sys.executable, "-c",
-                "import signal, time; signal.signal(signal.SIGINT, signal.SIG_IGN); print('up', flush=True); "
+                "import signal, time; signal.signal(signal.SIGTERM, signal.SIG_IGN); print('up', flush=True); "
                 "time.sleep(60)"]
     import subprocess
     sup = Supervisor([Child("stubborn", stubborn)], on_event=lambda e: None,
@@ -71,3 +71,20 @@ def test_stop_kills_a_child_that_ignores_sigint():
     t0 = time.monotonic()
     codes = sup.stop(grace_s=0.5)
     assert codes["stubborn"] == -9 and time.monotonic() - t0 < 5.0
+
+
+def test_stop_goes_stage_by_stage():
+    """The recorder (stage 2) is signalled only after the planner (stage 0) has exited."""
+    import subprocess
+    slow = [sys.executable, "-c", "import signal, sys, time\n"
+            "def bye(*a):\n    time.sleep(0.5); print('bye', time.monotonic(), flush=True); sys.exit(0)\n"
+            "signal.signal(signal.SIGTERM, bye); print('up', flush=True); time.sleep(60)"]
+    sup = Supervisor([Child("recorder", slow, stop_stage=2), Child("planner", slow, stop_stage=0)],
+                     on_event=lambda e: None, popen_kwargs={"stdout": subprocess.PIPE, "text": True})
+    sup.start()
+    for c in sup.children:
+        assert c.process.stdout.readline().strip() == "up"
+    codes = sup.stop(grace_s=5.0)
+    assert codes == {"recorder": 0, "planner": 0}
+    t = {c.label: float(c.process.stdout.readline().split()[1]) for c in sup.children}
+    assert t["planner"] < t["recorder"] - 0.4  # the recorder's 0.5 s handler started after the planner ended
