@@ -62,6 +62,7 @@ class Follow:
 
     def __init__(self, run=None):
         self.run, self.state, self.timeline = run, None, None
+        self.front_size, self.unschedulable = None, False
 
     def status(self, st: dict) -> bool:
         """Take one status document; True if it is of the run followed."""
@@ -70,7 +71,13 @@ class Follow:
         if st["run_id"] != self.run:
             return False
         self.state = st["state"]
+        self.front_size = st.get("front_size")
         return True
+
+    def error(self, e: dict) -> None:
+        """An error report: the scheduler could not schedule the followed run's plan."""
+        if self.run is not None and e.get("topic") == "/deploy/plan" and self.run in e.get("raw", ""):
+            self.unschedulable = True
 
     def planner_idle(self, last_run: str, last_state: str) -> None:
         if self.run is None and last_run:
@@ -83,7 +90,10 @@ class Follow:
             self.timeline = tl
 
     def done(self) -> bool:
-        return self.timeline is not None or self.state == "aborted"
+        """A timeline, an aborted run, or a finished run that will have none (an empty front,
+        or a plan the scheduler rejected)."""
+        return (self.timeline is not None or self.state == "aborted" or self.unschedulable
+                or (self.state == "finished" and self.front_size == 0))
 
 
 def _planner_diagnostics(arr):
@@ -119,6 +129,7 @@ def main(args) -> int:
             for text in got["errors"][printed_errors:]:
                 e = json.loads(text)
                 print(f"\nrejected on {e['topic']}: {e['path']}: {e['reason']}", file=sys.stderr)
+                follow.error(e)
             printed_errors = len(got["errors"])
             for text in got["status"]:
                 st = json.loads(text)
@@ -142,6 +153,12 @@ def main(args) -> int:
         return 0
     if follow.state == "aborted":
         print(f"deploy-ops watch: run {follow.run} was aborted", file=sys.stderr)
+        return 1
+    if follow.unschedulable:
+        print(f"deploy-ops watch: run {follow.run}: the scheduler rejected its plan (above)", file=sys.stderr)
+        return 1
+    if follow.state == "finished" and follow.front_size == 0:
+        print(f"deploy-ops watch: run {follow.run} finished with an empty front: no timeline", file=sys.stderr)
         return 1
     what = f"run {follow.run} ({follow.state or 'no status seen'})" if follow.run else "no run"
     print(f"deploy-ops watch: {what}: no timeline within {args.timeout:g} s", file=sys.stderr)
