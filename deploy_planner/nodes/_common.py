@@ -92,6 +92,20 @@ def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, ra
         node.get_logger().error(f"could not publish the error report for {topic}: {err!r}")
 
 
+def publish_diagnostics(node, publisher, status) -> None:
+    """``status`` (a DiagnosticStatus) on /diagnostics, stamped now; never raises (the node
+    may be shutting down)."""
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    arr = DiagnosticArray()
+    arr.header.stamp = node.get_clock().now().to_msg()
+    arr.status = [status]
+    try:
+        publisher.publish(arr)
+    except Exception:  # noqa: BLE001 - see the docstring
+        pass
+
+
 def warm_up(log: Optional[Callable[[str], None]] = None) -> float:
     """Load (or compile) the leg and route kernels before the first real batch; seconds spent.
 

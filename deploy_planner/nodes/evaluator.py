@@ -43,7 +43,7 @@ from ..routing.problem import DeploymentProblem
 from . import remote
 from ..model import Constraints
 from .direct import DirectReader
-from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_error, qos, run, string,
+from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_diagnostics, publish_error, qos, run, string,
                       warm_up_logged)
 
 _REQUEST_ID = re.compile(r'"request_id"\s*:\s*"((?:[^"\\]|\\.){1,256})"')
@@ -301,13 +301,7 @@ class EvaluatorNode(Node):
                   "warm_up_s": f"{self.warm_up_s:.3f}", "queued": self._jobs.qsize(),
                   "content_filter": self.content_filter, **self.counters}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        arr.status = [st]
-        try:
-            self.pub_diag.publish(arr)
-        except Exception:  # noqa: BLE001 - the node may be shutting down
-            pass
+        publish_diagnostics(self, self.pub_diag, st)
 
     def close(self) -> None:
         self._requests.close()

@@ -45,7 +45,7 @@ from ..model import Constraints, ModelError
 from ..planning import optimiser_settings, plan
 from . import remote
 from .direct import DirectReader
-from ._common import (INPUT_DEPTH, declare, make_run_id, publish_error, qos, run, string,
+from ._common import (INPUT_DEPTH, declare, make_run_id, publish_diagnostics, publish_error, qos, run, string,
                       warm_up_logged)
 
 POLICIES = ("queue", "cancel_running")
@@ -418,10 +418,7 @@ class PlannerNode(Node):
                   "evaluators": len({n for n, _ in self._evaluators()}), "warm_up_s": f"{self.warm_up_s:.3f}",
                   **self.counters, **self.dispatcher.stats}
         st.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        arr.status = [st]
-        self.pub_diag.publish(arr)
+        publish_diagnostics(self, self.pub_diag, st)
 
     def _final_status(self, job: Job, state: str) -> None:
         """A terminal status at shutdown, never raising (the middleware may be going away)."""

@@ -58,7 +58,7 @@ from std_msgs.msg import String
 from msg_adapters import topics as T
 
 from ..recording import BagWriter, bag_path
-from ._common import declare, run
+from ._common import declare, publish_diagnostics, run
 from .direct import NeverScheduled
 
 #: Most messages / bytes held in memory before the bag is open (beyond: dropped and counted).
@@ -355,13 +355,7 @@ class RecorderNode(Node):
         values = dict(report, queued=str(self._queue.qsize()), writers_seen=str(self.loss.writers),
                       matched_writers=json.dumps(matched, sort_keys=True), bag=str(self.path or ""))
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
-        arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        arr.status = [st]
-        try:
-            self.pub_diag.publish(arr)
-        except Exception:  # noqa: BLE001 - the node may be shutting down
-            pass
+        publish_diagnostics(self, self.pub_diag, st)
 
     def close(self) -> None:
         """Write every message taken so far, then finalise the bag (summary, rosbag2 metadata

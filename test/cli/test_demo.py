@@ -45,3 +45,23 @@ def test_node_set_demo_plans_records_and_stops(tmp_path, domain_id):
     with BagReader(bag) as reader:
         topics = {m.topic for m in reader}
     assert {"/deploy/manifest", "/deploy/plan", "/deploy/timeline", "/deploy/eval/result"} <= topics
+
+
+@pytest.mark.validate
+def test_first_demo_on_an_empty_kernel_cache(tmp_path, domain_id):
+    """The README's first command on a machine that never compiled the kernels: an empty
+    NUMBA_CACHE_DIR, the whole demo as make runs it (without the install-time compile). The
+    three node processes started at once used to compile the same kernels for ~270 s each and
+    the run timed out; now one compiles under the cache's lock and the others wait."""
+    cache = tmp_path / "empty_cache"
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+               NUMBA_CACHE_DIR=str(cache), PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    env.pop("ROS_STATIC_PEERS", None)
+    out = subprocess.run([sys.executable, "-m", "deploy_planner.cli", "demo", "--out", str(tmp_path / "out")],
+                         capture_output=True, text=True, timeout=1700, env=env, cwd=str(ROOT))
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
+    assert "evaluating in-process" not in (tmp_path / "out" / "logs" / "planner.log").read_text()
+    logs = "".join((tmp_path / "out" / "logs" / f"{n}.log").read_text()
+                   for n in ("planner", "evaluator_1", "evaluator_2"))
+    assert logs.count("waiting for another process that is compiling or loading the kernels") >= 1
+    print(out.stdout[-600:])
