@@ -12,7 +12,11 @@ Used by the tests on every plan they produce, and usable on any received plan@1.
 * plane: at each release the arrival RAAN (and a, e, i) equal the target orbit's
   drifted to the release epoch (secular J2 from the start epoch, RAAN from LTAN
   at the start epoch for sun-synchronous targets; docs/routing.md);
-* totals: the plan's propellant and duration equal the sums over its legs.
+* totals: the plan's propellant and duration equal the sums over its legs;
+* stop: a route that stopped for lack of propellant (docs/routing.md "Propellant
+  shortfall") has only ``not_flown`` legs from its stop on (disposal included), each
+  burning nothing and releasing nothing (the mass stays), and is not feasible; their
+  times and orbits are checked as those of any leg.
 
 A plan that releases n of the manifest's N satellites (seed 000 §5.3.2) carries only
 those n: its initial mass is the manifest's minus the satellites it does not release.
@@ -29,6 +33,9 @@ import numpy as np
 from ..astro.epochs import iso_to_jd
 from ..astro.j2 import drift_elements
 from ..model import Manifest, Plan
+
+#: leg kind of the legs a route does not fly after a propellant stop (routing.legs.NOT_FLOWN)
+NOT_FLOWN = "not_flown"
 
 #: mass [kg], time [d], angle [deg], relative a
 TOLERANCES = {"mass": 1e-6, "days": 2e-8 * 10, "deg": 1e-5, "a_rel": 1e-9}
@@ -56,6 +63,8 @@ def check_plan(plan: Plan, manifest: Manifest, tol: dict = None) -> List[str]:
     prop_sum = 0.0
     t_prev = 0.0
     jd_prev = jd0
+    released = 0.0
+    stopped = False
     for k, rel in enumerate(plan.releases):
         sat = by_id.get(rel.satellite_id)
         if sat is None:
@@ -63,10 +72,14 @@ def check_plan(plan: Plan, manifest: Manifest, tol: dict = None) -> List[str]:
             continue
         if k < len(plan.order) and plan.order[k] != rel.satellite_id:
             out.append(f"release {k}: order says {plan.order[k]!r}, release is {rel.satellite_id!r}")
-        prop_sum += rel.leg.propellant
-        before = mass - rel.leg.propellant
-        aboard -= sat.mass
-        mass = before - sat.mass
+        if rel.leg.kind == NOT_FLOWN or stopped:
+            out += _check_not_flown(f"release {k} ({sat.id})", rel.leg, plan)
+            stopped = True
+        else:
+            released += sat.mass
+            prop_sum += rel.leg.propellant
+            aboard -= sat.mass
+            mass = mass - rel.leg.propellant - sat.mass
         if abs(mass - rel.mass_after) > tol["mass"]:
             out.append(f"release {k} ({sat.id}): mass after {rel.mass_after:.9g} kg, bookkeeping gives "
                        f"{mass:.9g} kg")
@@ -92,13 +105,15 @@ def check_plan(plan: Plan, manifest: Manifest, tol: dict = None) -> List[str]:
                 or abs(arr.i - math.degrees(drifted[2])) > tol["deg"]:
             out.append(f"release {k} ({sat.id}): arrival a, e, i differ from the target orbit")
     t_end = t_prev
+    if plan.disposal is not None and (stopped or plan.disposal.kind == NOT_FLOWN):
+        out += _check_not_flown("disposal", plan.disposal, plan)
     if plan.disposal is not None:
         prop_sum += plan.disposal.propellant
         mass -= plan.disposal.propellant
         t_end += plan.disposal.duration
         if plan.feasible and mass < v.dry_mass - tol["mass"]:
             out.append(f"disposal: vehicle mass {mass:.6g} kg below dry mass {v.dry_mass:.6g} kg")
-    expected_final = initial - prop_sum - carried
+    expected_final = initial - prop_sum - released
     if abs(mass - expected_final) > tol["mass"]:
         out.append(f"final mass {mass:.9g} kg != initial - propellant - payload {expected_final:.9g} kg")
     if abs(plan.propellant - prop_sum) > tol["mass"]:
@@ -107,6 +122,17 @@ def check_plan(plan: Plan, manifest: Manifest, tol: dict = None) -> List[str]:
         out.append(f"plan duration {plan.duration:.9g} d != last event {t_end:.9g} d")
     if plan.feasible and plan.violations:
         out.append("plan marked feasible with violations")
+    return out
+
+
+def _check_not_flown(where: str, leg, plan: Plan) -> List[str]:
+    out = []
+    if leg.kind != NOT_FLOWN:
+        out.append(f"{where}: a {leg.kind} leg after the route stopped for lack of propellant")
+    if leg.propellant != 0.0:
+        out.append(f"{where}: a leg not flown burns {leg.propellant:g} kg")
+    if plan.feasible:
+        out.append(f"{where}: a leg not flown in a plan marked feasible")
     return out
 
 

@@ -21,6 +21,8 @@ DIRECT     different orbit, same plane node: one transfer (Lambert /
 J2_DRIFT   RAAN differs: two-leg J2-exploiting transfer (seed 000 §3.2/§4.2)
 RENDEZVOUS Lambert arriving at the target body itself (heliocentric GTOC5)
 SKIPPED    n of N: a satellite after the n-th of an order, not carried (no leg)
+NOT_FLOWN  plan-only kind: the route stopped for lack of propellant at this leg or
+           before (laid out as planned, no burn, no release; RouteModel)
 ========== ===============================================================
 
 The low-thrust kernels call :mod:`deploy_planner.transfers.low_thrust`,
@@ -61,9 +63,10 @@ DIRECT = 2
 J2_DRIFT = 3
 RENDEZVOUS = 4
 SKIPPED = -1  # n of N: a satellite after the n-th of an order is not carried (no leg)
+NOT_FLOWN = -2  # the route stopped for lack of propellant (docs/routing.md "Propellant shortfall")
 
 KIND_NAMES = {NONE: "none", PHASING: "phasing", DIRECT: "direct", J2_DRIFT: "j2_drift",
-              RENDEZVOUS: "rendezvous", SKIPPED: "skipped"}
+              RENDEZVOUS: "rendezvous", SKIPPED: "skipped", NOT_FLOWN: "not_flown"}
 
 
 @njit(cache=True, nogil=True)

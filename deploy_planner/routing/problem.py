@@ -96,6 +96,9 @@ def _leg_from_record(model: RouteModel, rec: np.ndarray) -> Leg:
             variables[name] = int(rec[REC[name]])
     prop = float(rec[REC["prop_1"]] + rec[REC["prop_2"]] + rec[REC["prop_phasing"]])
     dv = [float(rec[REC["dv_1"]]), float(rec[REC["dv_2"]]), float(rec[REC["dv_phasing"]])]
+    if rec[REC["not_flown"]]:  # the route stopped for lack of propellant (RouteModel): no burn
+        kind = L.KIND_NAMES[L.NOT_FLOWN]
+        variables["propellant_needed"] = float(rec[REC["prop_needed"]])
     return Leg(kind=kind, propellant=prop, durations={k: float(v) for k, v in durations.items()},
                dv=dv, variables=variables)
 
@@ -131,14 +134,39 @@ def build_plans_and_states(model: RouteModel, orders: np.ndarray, leg_vars: np.n
         disposal = None
         if model.has_disposal:
             disposal = _leg_from_record(model, recs[p, model.N])  # after the n_release-th release
-        viol = [f"{nm}: exceeded by {v:.6g}" for nm, v in zip(names, V[p]) if v > 1e-9]
+        stop = int(S[p, model.layout.STOP])
+        if stop:  # the propellant column then counts the stop leg's need: say what was short
+            viol = [_shortfall_text(model, S[p], stop)]
+            if model.prop_limit < model.loaded_propellant:  # a budget below the load: its excess too
+                viol += [f"propellant: exceeded by {V[p, 1]:.6g}"]
+            viol += [f"{nm}: exceeded by {v:.6g}" for nm, v in zip(names, V[p]) if v > 1e-9
+                     and nm != "propellant"]
+        else:
+            viol = [f"{nm}: exceeded by {v:.6g}" for nm, v in zip(names, V[p]) if v > 1e-9]
         st = int(S[p, model.layout.STATUS])
         if st != 0:
             viol.append(f"transfer failed: {STATUS_NAMES.get(st, st)}")
         plans.append(Plan(order=[model.ids[int(x)] for x in orders[p, :model.n_release]], releases=releases,
-                          propellant=float(T[p, 0]), duration=float(T[p, 1]),
+                          propellant=float(S[p, model.layout.PROP]), duration=float(T[p, 1]),
                           feasible=not viol, violations=viol, disposal=disposal))
     return plans, S
+
+
+def _shortfall_text(model: RouteModel, s: np.ndarray, stop: int) -> str:
+    """Violation text of a route that stopped at leg ``stop`` (1-based) for lack of propellant."""
+    ly = model.layout
+    aboard = model.loaded_propellant - s[ly.PROP]
+    need = s[ly.NEED_STOP]
+    leg = "the disposal leg" if stop > model.n_release else f"leg {stop}"
+    last = model.n_release + (1 if model.has_disposal else 0)
+    text = f"propellant: {leg} needs {need:.2f} kg, {aboard:.6g} aboard: short by {need - aboard:.2f} kg"
+    if last > stop:
+        if last == stop + 1:
+            later = "the disposal leg" if model.has_disposal else f"leg {last}"
+            text += f"; {later} not flown either (it needs {s[ly.NEED] - need:.2f} kg more)"
+        else:
+            text += f"; legs {stop + 1}-{last} not flown either (they need {s[ly.NEED] - need:.2f} kg more)"
+    return text
 
 
 def raw_records(model: RouteModel, orders, leg_vars):

@@ -10,13 +10,24 @@ a slot must be reached, releases the satellite and updates the vehicle state.
 State rows (float64, one per candidate; layout in :class:`StateLayout`): time
 since the start epoch [s], vehicle mass [kg], propellant burnt [kg], total
 delta-v [km/s], vehicle Keplerian elements (km, rad), the orbit group the
-vehicle is on, the number released, the first failure status, per orbit group
+vehicle is on, the number of leg positions done (released, or not flown after a
+stop), the first failure status, the leg the route stopped at for lack of propellant
+(1-based, 0: none), the propellant that leg needed and that of every leg not flown [kg],
+per orbit group
 the slot reference (mean argument of latitude [rad] and its time [s]) and per
 satellite its release time [s] (NaN until released).
 
 Targets are at their epoch-dependent states: a target orbit given at the start
 epoch (RAAN from LTAN at that epoch for sun-synchronous targets) is drifted by
 the secular J2 rates to every epoch of use (seed 000 §2.1.3, eq. 2.3).
+
+Mass that cannot go negative (docs/routing.md "Propellant shortfall"): a leg whose
+propellant exceeds what is still aboard (loaded minus burnt) is not flown, and nor is
+any later leg (disposal included). Such legs are still laid out (times, orbits, delta-v
+as planned, at the vehicle's mass when it stopped) but burn nothing and release nothing:
+the vehicle mass stays, their propellant is counted as needed (state NEED), not burnt.
+The propellant objective is the burnt plus the needed propellant, so the penalty
+measures the shortfall beyond what was loaded; the duration is the whole route's.
 """
 from __future__ import annotations
 
@@ -50,7 +61,8 @@ LEG_UNITS = {"a_d": "DU", "i_d": "deg", "tof1": "period|day", "tof2": "period|da
 REC_FIELDS = ("kind", "status", "sat", "t_start", "coast", "transfer_1", "drift_wait", "transfer_2",
               "phasing", "prop_1", "prop_2", "prop_phasing", "dv_1", "dv_2", "dv_phasing",
               "a_d", "i_d", "n_rev", "mass_before_release", "mass_after_release", "released_mass",
-              "t_release", "a", "e", "i", "raan", "argp", "nu", "n_rev_1", "n_rev_2")
+              "t_release", "a", "e", "i", "raan", "argp", "nu", "n_rev_1", "n_rev_2", "prop_needed",
+              "not_flown")
 REC = {name: k for k, name in enumerate(REC_FIELDS)}
 
 
@@ -192,7 +204,10 @@ class StateLayout:
     T, MASS, PROP, DV = 0, 1, 2, 3
     KEP = slice(4, 10)
     GROUP, NREL, STATUS = 10, 11, 12
-    BASE = 13
+    #: leg the route stopped at for lack of propellant (1-based; 0: none), the propellant
+    #: that leg needed [kg] and the propellant needed by it and every later leg [kg]
+    STOP, NEED_STOP, NEED = 13, 14, 15
+    BASE = 16
 
     def __init__(self, n_groups: int, n_sats: int):
         self.G = n_groups
@@ -414,8 +429,10 @@ class RouteModel:
                 sub = np.repeat(S[idx], g, axis=0)
                 rec = self._leg(sub, np.full(sub.shape[0], self.N), np.tile(grid, (idx.size, 1)), 0,
                                 release=False)
+                # a candidate not flown for lack of propellant costs its need (> any flown one)
                 cost = np.where(sub[:, self.layout.STATUS] == 0, rec[:, REC["prop_1"]]
-                                + rec[:, REC["prop_2"]] + rec[:, REC["prop_phasing"]], np.inf)
+                                + rec[:, REC["prop_2"]] + rec[:, REC["prop_phasing"]]
+                                + rec[:, REC["prop_needed"]], np.inf)
                 best = np.arange(idx.size) * g + np.argmin(cost.reshape(idx.size, g), axis=1)
                 S[idx] = sub[best]
                 rec = rec[best]
@@ -435,6 +452,8 @@ class RouteModel:
         rows = np.arange(n)
         skip = S[:, ly.NREL] >= self.n_release if release else np.zeros(n, dtype=bool)
         kept = S[skip].copy() if skip.any() else None
+        halted = (S[:, ly.STOP] > 0) & ~skip  # stopped at an earlier leg: not flown
+        S_in = S.copy()
         first = S[:, ly.NREL] == 0
         coast = np.where(first, self._var(leg_vars, i, "launch"), self._var(leg_vars, i, "coast")) * DAY
         coast = np.maximum(coast, 0.0)
@@ -592,6 +611,11 @@ class RouteModel:
                           ("t_release", t_arr)):
             rec[:, REC[name]] = val
         rec[:, REC["a"]:REC["nu"] + 1] = arrival
+        # a leg needing more propellant than is aboard is not flown; the route stops (module docstring)
+        short = ~skip & ~halted & (prop > self.loaded_propellant - S_in[:, ly.PROP])
+        stop = short | halted
+        if stop.any():
+            self._not_flown(S, S_in, rec, stop, short, prop)
         if kept is not None:  # rows past n_release: state untouched, record marked SKIPPED
             S[skip] = kept
             rec[skip] = np.nan
@@ -599,11 +623,45 @@ class RouteModel:
             rec[skip, REC["sat"]] = j[skip]
         return rec
 
+    def _not_flown(self, S, S_in, rec, stop, short, prop):
+        """Rows ``stop`` do not fly this leg (module docstring): it keeps its times and
+        orbits, but the mass and the burnt propellant stay those of ``S_in`` (the state
+        before the leg), its propellant ``prop`` [kg] is added to the need, and its record
+        burns and releases nothing (fields not_flown = 1, prop_needed; its delta-v is the
+        planned one). Rows ``short`` stop at this leg: the state keeps its number (1-based)
+        and need."""
+        ly = self.layout
+        idx = np.flatnonzero(stop)
+        S[idx, ly.MASS] = S_in[idx, ly.MASS]
+        S[idx, ly.PROP] = S_in[idx, ly.PROP]
+        S[idx, ly.NEED] = S_in[idx, ly.NEED] + prop[idx]
+        new = np.flatnonzero(short)
+        S[new, ly.STOP] = S_in[new, ly.NREL] + 1.0
+        S[new, ly.NEED_STOP] = prop[new]
+        for name in ("prop_1", "prop_2", "prop_phasing", "released_mass"):
+            rec[idx, REC[name]] = 0.0
+        rec[idx, REC["mass_before_release"]] = S_in[idx, ly.MASS]
+        rec[idx, REC["mass_after_release"]] = S_in[idx, ly.MASS]
+        rec[idx, REC["prop_needed"]] = prop[idx]
+        rec[idx, REC["not_flown"]] = 1.0
+
     # -- objectives --------------------------------------------------------------------
     def totals(self, S: np.ndarray) -> np.ndarray:
-        """Raw objectives (n, 2): propellant [kg], duration [d] (to the last event)."""
+        """Raw objectives (n, 2): propellant [kg], duration [d] (to the last event).
+
+        The propellant of a route that stopped for lack of propellant is the burnt
+        propellant plus that needed by the legs not flown (more than was loaded), so that
+        the penalty measures the shortfall; the duration is the whole route's."""
         S = np.atleast_2d(S)
-        return np.column_stack([S[:, self.layout.PROP], S[:, self.layout.T] / DAY])
+        return np.column_stack([S[:, self.layout.PROP] + S[:, self.layout.NEED], S[:, self.layout.T] / DAY])
+
+    def shortfall(self, S: np.ndarray) -> np.ndarray:
+        """Propellant [kg] the stop leg needed beyond what was aboard (0: the route did not stop);
+        the later legs need ``S[:, NEED] - S[:, NEED_STOP]`` more."""
+        S = np.atleast_2d(S)
+        ly = self.layout
+        aboard = self.loaded_propellant - S[:, ly.PROP]
+        return np.where(S[:, ly.STOP] > 0, S[:, ly.NEED_STOP] - aboard, 0.0)
 
     def violations(self, S: np.ndarray) -> Tuple[np.ndarray, list]:
         """Constraint excesses (n, c) and their names: mission days, propellant kg,

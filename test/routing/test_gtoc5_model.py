@@ -68,8 +68,12 @@ def _reference(order, launch, tofs, coasts, max_revs=0):
     return np.array(out)
 
 
-def _model(case="case1", **opt):
+def _model(case="case1", propellant=None, **opt):
+    """The scenario's route model; ``propellant`` [kg] replaces the vehicle's load (routes
+    beyond its delta-v capacity stop for lack of propellant, docs/routing.md)."""
     man, cons = load_scenario(SCENARIOS / f"seed000_3_4_gtoc5_{case}.yaml")
+    if propellant is not None:
+        man = dataclasses.replace(man, vehicle=dataclasses.replace(man.vehicle, propellant=propellant))
     cons = dataclasses.replace(cons, optimiser={**cons.optimiser, **opt})
     return RouteModel(man, cons)
 
@@ -147,8 +151,12 @@ def test_hyperbolic_arcs_are_valid_rendezvous_legs():
     route (default), a failed leg when allow_hyperbolic is off."""
     route = dict(order=[1, 2, 3, 4], launch=100.0, tofs=[5.0, 300.0, 300.0, 300.0],
                  coasts=[0.0, 30.0, 30.0, 30.0])
-    S, rec = _run(_model(), **route)
-    assert S[_model().layout.STATUS] == 0
+    m = _model()
+    S, rec = _run(m, **route)
+    assert S[m.layout.STATUS] == 0
+    # far beyond the 10 t vehicle's ~68 km/s: the route stops at once, its legs laid out as planned
+    assert S[m.layout.STOP] == 1 and (rec[:, REC["not_flown"]] == 1).all() and S[m.layout.PROP] == 0.0
+    assert m.shortfall(S) > 0
     assert rec[0, REC["dv_1"]] > 20.0
     ref = _reference(**route)
     np.testing.assert_allclose(rec[:, REC["dv_1"]].sum(), ref.sum() - min(5.0, ref[0, 0]), atol=1e-4)
@@ -198,7 +206,7 @@ def test_multi_revolution_arcs_are_never_worse_and_are_counted():
     revolution); every solve is counted (3 per leg)."""
     route = dict(order=[2, 4, 1, 3], launch=1800.0, tofs=[700.0, 700.0, 650.0, 600.0],
                  coasts=[0.0, 60.0, 60.0, 60.0])
-    m0, m1 = _model(), _model(lambert_max_revs=1)
+    m0, m1 = _model(propellant=1e7), _model(propellant=1e7, lambert_max_revs=1)
     S0, r0 = _run(m0, **route)
     S1, r1 = _run(m1, **route)
     assert S0[m0.layout.STATUS] == 0 and S1[m1.layout.STATUS] == 0

@@ -41,6 +41,7 @@ def reference_route(manifest, order, a_d, i_d, tof1, tof2):
     jd0 = manifest.start_jd
     kep = manifest.start_orbit.to_kep(body)
     m, t, prop = manifest.initial_mass, 0.0, 0.0
+    need = 0.0  # propellant of the legs not flown (docs/routing.md "Propellant shortfall")
     for j in order:
         sat = manifest.satellites[j]
         k2 = sat.orbit.to_kep(body)
@@ -48,11 +49,14 @@ def reference_route(manifest, order, a_d, i_d, tof1, tof2):
         t2 = tof2 * max(L.period(body.mu, a_d), L.period(body.mu, k2[0]))
         lb = impulsive.j2_drift(body, kep, k2, t, a_d, i_d, t1, t2, m, manifest.vehicle.isp, jd0 + t / DAY)
         assert lb.feasible.all()
-        prop += lb.propellant[0]
+        if need > 0.0 or lb.propellant[0] > manifest.vehicle.propellant - prop:
+            need += lb.propellant[0]  # not flown: the mass stays, nothing is released
+        else:
+            prop += lb.propellant[0]
+            m = lb.mass_after[0] - sat.mass
         t += lb.duration[0]
-        m = lb.mass_after[0] - sat.mass
         kep = lb.arrival_kep[0]
-    return prop, t / DAY, m
+    return prop + need, t / DAY, m
 
 
 def test_brute_force_all_orders_matches_leg_by_leg_reference():
@@ -67,8 +71,9 @@ def test_brute_force_all_orders_matches_leg_by_leg_reference():
         assert T[row, 0] == pytest.approx(p, rel=1e-10)
         assert T[row, 1] == pytest.approx(d, rel=1e-10)
         assert S[row, model.layout.MASS] == pytest.approx(m, rel=1e-12)
-    # orders matter: the 24 totals are not all alike
+    # orders matter: the 24 totals are not all alike; some orders need more than is loaded
     assert np.ptp(T[:, 0]) > 1.0 and np.ptp(T[:, 1]) > 1.0
+    assert 0 < (S[:, model.layout.STOP] > 0).sum() < 24
     assert_consistent(build_plans(model, orders, np.zeros((24, 0))), man)
 
 
@@ -98,7 +103,7 @@ def test_leg_type_choice_same_orbit_phasing_raan_j2_otherwise_direct():
     o3 = Orbit(a=1.1, e=0.0, i=97.8, raan=80.0)
     sats = [Satellite("a", 10.0, o1, slot=0.0), Satellite("b", 10.0, o1, slot=120.0),
             Satellite("c", 10.0, o2), Satellite("d", 10.0, o3)]
-    man = Manifest(id="k", vehicle=Vehicle(dry_mass=500.0, propellant=800.0, isp=450.0),
+    man = Manifest(id="k", vehicle=Vehicle(dry_mass=500.0, propellant=3000.0, isp=450.0),
                    start_orbit=o1, start_epoch=EPOCH, satellites=sats)
     model = RouteModel(man, constraints({"a_d": [1.3, 1.3], "i_d": [97.8, 97.8], "tof1": [0.4, 0.4],
                                          "tof2": [0.45, 0.45], "sweep": [150.0, 150.0]}))
@@ -115,7 +120,9 @@ def test_leg_type_choice_same_orbit_phasing_raan_j2_otherwise_direct():
     assert sep == pytest.approx(120.0, abs=0.5)
     assert rec[0, 1, REC["n_rev"]] >= 1 and rec[0, 1, REC["prop_phasing"]] > 0
     plans = build_plans(model, [[0, 1, 2, 3]], np.zeros((1, 0)))
-    assert [r.leg.kind for r in plans[0].releases] == ["none", "phasing", "lambert", "j2_drift"]
+    # the 21 km/s J2-drift leg needs more than the 800 kg aboard: laid out, not flown
+    assert [r.leg.kind for r in plans[0].releases] == ["none", "phasing", "lambert", "not_flown"]
+    assert plans[0].releases[3].leg.variables["propellant_needed"] > 800.0 and not plans[0].feasible
     assert_consistent(plans, man)
     # exploit_j2 off: the RAAN change is flown directly
     model2 = RouteModel(man, constraints({"a_d": [1.3, 1.3], "i_d": [97.8, 97.8], "tof1": [0.4, 0.4],
