@@ -54,10 +54,16 @@ ROUNDING_DAYS = 2e-3 / 86400.0
 
 
 def timeline(plan: Plan, start_epoch: str, plan_index: int = 0) -> Timeline:
-    """Dated events of ``plan`` for a mission starting at ``start_epoch`` (UTC ISO)."""
+    """Dated events of ``plan`` for a mission starting at ``start_epoch`` (UTC ISO). The events
+    end before the first leg the plan does not fly (kind ``not_flown``: the propellant ran out,
+    docs/routing.md); neither its releases nor the disposal are scheduled."""
     events: List[TimelineEvent] = []
     jd_prev = iso_to_jd(start_epoch)
+    flown = True
     for rel in plan.releases:
+        if rel.leg.kind == "not_flown":  # the vehicle ran out of propellant: nothing after it flies
+            flown = False
+            break
         jd_rel = iso_to_jd(rel.epoch)
         jd_leg = jd_rel - rel.leg.duration
         if 0.0 < jd_prev - jd_leg < ROUNDING_DAYS:
@@ -71,7 +77,7 @@ def timeline(plan: Plan, start_epoch: str, plan_index: int = 0) -> Timeline:
                                     {"elements": {k: v for k, v in arrival.items() if v is not None},
                                      "mass_after": rel.mass_after}))
         jd_prev = jd_rel
-    if plan.disposal is not None:
+    if plan.disposal is not None and flown and plan.disposal.kind != "not_flown":
         d = plan.disposal
         events.append(TimelineEvent("disposal", jd_to_iso(jd_prev), jd_to_iso(jd_prev + d.duration), None,
                                     {"leg_kind": d.kind, "propellant": d.propellant,

@@ -57,21 +57,37 @@ class Topic:
     schema: str
     qos: Dict[str, Any]
     description: str = ""
+    #: > 0: the nodes' writers keep this many samples for transient-local readers that join late
+    #: (the recorder, after a restart); every other reader stays volatile and gets none of them.
+    writer_history: int = 0
 
     @property
     def latched(self) -> bool:
         return self.qos["durability"] == "transient_local"
 
+    @property
+    def writer_qos(self) -> Dict[str, Any]:
+        """The QoS the node set's writers offer: the topic's, with durability transient local
+        and a history of :attr:`writer_history` samples when that is set."""
+        if not self.writer_history:
+            return self.qos
+        return dict(self.qos, durability="transient_local", depth=max(self.qos["depth"], self.writer_history))
+
 
 MANIFEST = Topic("/deploy/manifest", "manifest", LATCHED, "console -> planner")
 CONSTRAINTS = Topic("/deploy/constraints", "constraints", LATCHED, "console -> planner")
-EVAL_REQUEST = Topic("/deploy/eval/request", "eval_request", RELIABLE_DEEP, "planner -> evaluators")
-EVAL_RESULT = Topic("/deploy/eval/result", "eval_result", RELIABLE_DEEP, "evaluators -> planner")
+#: Samples the nodes' writers keep for a recorder that (re)joins late (Topic.writer_history).
+RECORDER_CATCH_UP = 1000
+
+EVAL_REQUEST = Topic("/deploy/eval/request", "eval_request", RELIABLE_DEEP, "planner -> evaluators",
+                     RECORDER_CATCH_UP)
+EVAL_RESULT = Topic("/deploy/eval/result", "eval_result", RELIABLE_DEEP, "evaluators -> planner",
+                    RECORDER_CATCH_UP)
 PLAN = Topic("/deploy/plan", "plan", LATCHED, "planner -> scheduler, consoles")
 SELECT = Topic("/deploy/select", "select", RELIABLE, "console -> scheduler")
 TIMELINE = Topic("/deploy/timeline", "timeline", LATCHED, "scheduler -> consoles")
-STATUS = Topic("/deploy/status", "status", RELIABLE, "all nodes")
-ERRORS = Topic("/deploy/errors", "error", RELIABLE_DEEP, "all nodes")
+STATUS = Topic("/deploy/status", "status", RELIABLE, "all nodes", RECORDER_CATCH_UP)
+ERRORS = Topic("/deploy/errors", "error", RELIABLE_DEEP, "all nodes", RECORDER_CATCH_UP)
 #: Not latched: a cancel must not reach a planner started after it (a new run would die).
 CANCEL = Topic("/deploy/cancel", "cancel", RELIABLE, "console -> planner")
 

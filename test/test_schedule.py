@@ -49,3 +49,17 @@ def test_timelines_of_a_recorded_front_decode():
         text = msg_adapters.encode(msg_adapters.TimelineMessage(run_id=plans.run_id, manifest_id=plans.manifest_id,
                                                                 timeline=tl))
         assert msg_adapters.decode_timeline(text).timeline == tl
+
+
+def test_timeline_stops_before_the_legs_a_plan_does_not_fly():
+    from dataclasses import replace
+
+    man = leo_manifest(3, disposal=True)
+    model = RouteModel(man, constraints())
+    plan = build_plans(model, [[1, 0, 2]], np.zeros((1, 0)))[0]
+    rels = list(plan.releases)
+    rels[1] = replace(rels[1], leg=replace(rels[1].leg, kind="not_flown"))
+    tl = timeline(replace(plan, releases=tuple(rels)), man.start_epoch)
+    released = [e.satellite_id for e in tl.events if e.kind == "release"]
+    assert released == [plan.order[0]]
+    assert "disposal" not in {e.kind for e in tl.events}

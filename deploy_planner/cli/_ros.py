@@ -36,7 +36,7 @@ class Session:
 
     def publisher(self, topic: T.Topic):
         if topic.name not in self._pubs:
-            self._pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.qos))
+            self._pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.writer_qos))
         return self._pubs[topic.name]
 
     def subscribe(self, topic: T.Topic, callback: Callable[[str], None], depth: int = 1000):

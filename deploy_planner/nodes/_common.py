@@ -31,6 +31,12 @@ def qos(topic: T.Topic, depth: Optional[int] = None):
     return T.to_rclpy(profile)
 
 
+def writer_qos(topic: T.Topic):
+    """rclpy QoSProfile the node set's writers of ``topic`` offer (msg_adapters.topics
+    ``Topic.writer_qos``: a history kept for a recorder that joins late)."""
+    return T.to_rclpy(topic.writer_qos)
+
+
 def declare(node, name: str, default, description: str, read_only: bool = False):
     """Declare a parameter with a descriptor; return its value."""
     node.declare_parameter(name, default, ParameterDescriptor(description=description,

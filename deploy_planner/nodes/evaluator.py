@@ -44,7 +44,7 @@ from . import remote
 from ..model import Constraints
 from .direct import DirectReader
 from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_diagnostics, publish_error, qos, run, string,
-                      warm_up_logged)
+                      warm_up_logged, writer_qos)
 
 _REQUEST_ID = re.compile(r'"request_id"\s*:\s*"((?:[^"\\]|\\.){1,256})"')
 
@@ -93,8 +93,8 @@ class EvaluatorNode(Node):
                                        "ask DDS for only the requests addressed to this node "
                                        "(a content-filtered subscription)")
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.pub_result = self.create_publisher(String, T.EVAL_RESULT.name, qos(T.EVAL_RESULT))
-        self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
+        self.pub_result = self.create_publisher(String, T.EVAL_RESULT.name, writer_qos(T.EVAL_RESULT))
+        self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
         self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
                                  qos(T.CONSTRAINTS, INPUT_DEPTH))

@@ -46,7 +46,7 @@ from ..planning import optimiser_settings, plan
 from . import remote
 from .direct import DirectReader
 from ._common import (INPUT_DEPTH, declare, make_run_id, publish_diagnostics, publish_error, qos, run, string,
-                      warm_up_logged)
+                      warm_up_logged, writer_qos)
 
 POLICIES = ("queue", "cancel_running")
 
@@ -107,13 +107,13 @@ class PlannerNode(Node):
         self.warm = declare(self, "warm_up", True, "load the route kernels at start, before the first run")
         self.warm_up_s = 0.0
 
-        self.pub_plan = self.create_publisher(String, T.PLAN.name, qos(T.PLAN))
+        self.pub_plan = self.create_publisher(String, T.PLAN.name, writer_qos(T.PLAN))
         # deep writer history: the executor's queued statuses of a burst must not push out an
         # unacknowledged terminal status of the worker (keep-last drops the oldest)
-        self.pub_status = self.create_publisher(String, T.STATUS.name, qos(T.STATUS, INPUT_DEPTH))
-        self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
-        self.pub_request = self.create_publisher(String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST))
-        self.pub_problem = self.create_publisher(String, T.EVAL_PROBLEM.name, qos(T.EVAL_PROBLEM))
+        self.pub_status = self.create_publisher(String, T.STATUS.name, writer_qos(T.STATUS))
+        self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
+        self.pub_request = self.create_publisher(String, T.EVAL_REQUEST.name, writer_qos(T.EVAL_REQUEST))
+        self.pub_problem = self.create_publisher(String, T.EVAL_PROBLEM.name, writer_qos(T.EVAL_PROBLEM))
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # constraints first: when both are ready the executor takes them in creation order
         self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,

@@ -71,8 +71,10 @@ MAX_WAIT_S = 0.5
 
 
 def reader_qos(topic: T.Topic):
-    """The recorder's QoS on ``topic``: reliable, KEEP_ALL, the topic's durability."""
-    return T.to_rclpy(dict(topic.qos, history="keep_all", depth=0))
+    """The recorder's QoS on ``topic``: reliable, KEEP_ALL, the durability the node set's writers
+    offer (``Topic.writer_qos``): transient local on the topics whose writers keep a history for
+    a late reader, so a restarted recorder receives what was published while it was down."""
+    return T.to_rclpy(dict(topic.qos, durability=topic.writer_qos["durability"], history="keep_all", depth=0))
 
 
 class LossCounter:
@@ -303,7 +305,7 @@ class RecorderNode(Node):
         self._writer = BagWriter(self.path, flush_interval_s=None,
                                  custom_data={"recorder": self.get_fully_qualified_name()})
         for topic in T.TOPICS.values():
-            self._writer.add_topic(topic.name, topic.qos)
+            self._writer.add_topic(topic.name, topic.writer_qos)  # what the writers offer
         for item in self._pending:
             self._write(item)
         self._pending.clear()

@@ -25,7 +25,7 @@ from msg_adapters import topics as T
 from ..astro.epochs import iso_to_jd, jd_to_iso
 from ..routing.pareto import knee_point
 from ..schedule import timeline
-from ._common import INPUT_DEPTH, declare, publish_error, qos, run, string
+from ._common import INPUT_DEPTH, declare, publish_error, qos, run, string, writer_qos
 
 ALIASES = {"fastest": "min_duration", "cheapest": "min_propellant", "knee": "knee",
            "min_duration": "min_duration", "min_propellant": "min_propellant"}
@@ -61,8 +61,8 @@ class SchedulerNode(Node):
         self.policy = declare(self, "policy", "knee", "default choice: knee | cheapest | fastest")
         if self.policy not in ALIASES:
             raise ValueError(f"policy must be one of {sorted(ALIASES)}, got {self.policy!r}")
-        self.pub_timeline = self.create_publisher(String, T.TIMELINE.name, qos(T.TIMELINE))
-        self.pub_errors = self.create_publisher(String, T.ERRORS.name, qos(T.ERRORS))
+        self.pub_timeline = self.create_publisher(String, T.TIMELINE.name, writer_qos(T.TIMELINE))
+        self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
         self.create_subscription(String, T.PLAN.name, self._on_plan, qos(T.PLAN, INPUT_DEPTH))
         self.create_subscription(String, T.SELECT.name, self._on_select, qos(T.SELECT, INPUT_DEPTH))

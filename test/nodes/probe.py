@@ -43,7 +43,7 @@ class Probe:
 
     def publisher(self, topic):
         if topic.name not in self.pubs:
-            self.pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.qos))
+            self.pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.writer_qos))
         return self.pubs[topic.name]
 
     def wait_readers(self, topic, node_names, timeout_s=30.0):

@@ -185,7 +185,8 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
     proc = nodes.procs["recorder"]
     try:
         os.kill(proc.pid, signal.SIGSTOP)
-        lost_burst = [_status(k, "y" * 1000) for k in range(1000)]
+        # three times what the writer keeps for the recorder (Topic.writer_history)
+        lost_burst = [_status(k, "y" * 1000) for k in range(3 * T.RECORDER_CATCH_UP)]
         t0 = time.monotonic()
         try:
             for text in lost_burst:
