@@ -252,7 +252,8 @@ class PlannerNode(Node):
         if not self.remote_evaluation:
             return []
         return [(info.node_name, bytes(info.endpoint_gid))
-                for info in self.get_publishers_info_by_topic(T.EVAL_RESULT.name)]
+                for info in self.get_publishers_info_by_topic(T.EVAL_RESULT.name)
+                if not info.node_name.startswith("_")]  # _NODE_NAME_UNKNOWN_: its name not known yet
 
     def _send_request(self, request_id: str, rows) -> None:
         req = msg_adapters.EvalRequest(
