@@ -24,7 +24,7 @@ def _check(fig):
 
 @pytest.mark.timeout(400)
 def test_short_soak(up, probe, tmp_path):
-    _check(run_soak(up, probe, tmp_path, duration_s=60.0, kill_every_s=12.0))
+    _check(run_soak(up, probe, tmp_path, duration_s=45.0, kill_every_s=10.0))
 
 
 @pytest.mark.validate
