@@ -375,7 +375,8 @@ class PlannerNode(Node):
             return
         p = state["p"]
         hv = None if p is None else p.hypervolume
-        if info.cancelled:
+        if info.cancelled or job.cancel.is_set():  # also a cancel taken after the last generation:
+            # the run was announced "cancelling", so it ends "aborted" (the soak saw it finish)
             self._status(job.run_id, "aborted", 0 if p is None else p.generation, info.n_evaluations,
                          len(plans), hv, None)
             return

@@ -246,8 +246,10 @@ class Soak:
                 fig.cancels["rejected"] += 1
             elif any(d["run_id"] == run_id and d["state"] == "aborted" for d in statuses):
                 fig.cancels["aborted"] += 1
+            elif any(d["run_id"] == run_id and d["state"] == "finished" for d in statuses):
+                fig.cancels["finished before the cancel took effect"] += 1
             else:
-                fig.cancels["ended otherwise"] += 1
+                fig.cancels["unanswered"] += 1
         log = self.u.log()
         import re
         fig.restarts = dict(collections.Counter(re.findall(r"restarted (\S+) \(restart", log)))

@@ -18,7 +18,8 @@ def _check(fig):
     silent = {t: v for t, v in fig.per_topic.items() if v["missing_otherwise"] > v["reported_by_recorder"]}
     assert not silent, f"messages missing from the bags, not in an outage and not reported: {silent}"
     assert fig.selects["unanswered"] <= fig.kills["scheduler"], fig.selects
-    assert fig.cancels["ended otherwise"] == 0, fig.cancels
+    # a cancel that reaches the planner as its run ends is answered by the run's "finished"
+    assert fig.cancels["unanswered"] == 0, fig.cancels
     assert sum(fig.restarts.values()) == sum(fig.kills.values()), (fig.restarts, fig.kills)
 
 
