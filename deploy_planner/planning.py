@@ -119,10 +119,7 @@ def optimiser_settings(opt: dict):
     """
     check_optimiser(opt)
     algo = str(opt.get("algorithm", "hybrid"))
-    try:
-        return algo, _settings(algo, opt)
-    except (TypeError, ValueError) as exc:  # not reached once check_optimiser passed
-        raise ModelError(f"optimiser.{algo}", str(exc), "constraints") from None
+    return algo, _settings(algo, opt)
 
 
 def _settings(algo: str, opt: dict):

@@ -28,8 +28,3 @@ def build(d: Dict[str, Any]) -> Selection:
                           "give exactly one of plan_index and policy")
     return Selection(run_id=d["run_id"], plan_index=None if index is None else int(index),
                      policy=policy, request_id=d.get("request_id"))
-
-
-def build_v1(d: Dict[str, Any]) -> Selection:
-    """select@1: the same without a request id."""
-    return build(d)

@@ -57,16 +57,6 @@ def build_error(d: Dict[str, Any]) -> ErrorReport:
                        request_id=d.get("request_id"))
 
 
-def build_status_v1(d: Dict[str, Any]) -> Status:
-    """status@1: no ``queued``, ``cancelling`` or request id."""
-    return build_status(d)
-
-
-def build_error_v1(d: Dict[str, Any]) -> ErrorReport:
-    """error@1: no request id."""
-    return build_error(d)
-
-
 def request_id_of(raw) -> Optional[str]:
     """The ``request_id`` string of a (possibly invalid) JSON document, if it has a usable one."""
     if isinstance(raw, (bytes, bytearray, memoryview)):

@@ -52,8 +52,3 @@ def build(d: Dict[str, Any]) -> TimelineMessage:
     return TimelineMessage(run_id=d["run_id"], manifest_id=d["manifest_id"],
                            timeline=Timeline(plan_index=d["plan_index"], events=events),
                            request_id=d.get("request_id"))
-
-
-def build_v1(d: Dict[str, Any]) -> TimelineMessage:
-    """timeline@1: the same without a request id."""
-    return build(d)

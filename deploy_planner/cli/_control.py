@@ -16,10 +16,8 @@ from typing import Callable, Iterable, List, Optional, Tuple
 
 from msg_adapters import topics as T
 
-from ._ros import Session, _held_for
+from ._ros import Session, _held_for, is_console
 
-#: Node names of consoles and test probes, never the answering node.
-CONSOLE_PREFIXES = ("deploy_ops", "_")
 
 
 def new_request_id(verb: str) -> str:
@@ -27,16 +25,12 @@ def new_request_id(verb: str) -> str:
     return f"{verb}-{uuid.uuid4().hex[:12]}"
 
 
-def _console(name: str) -> bool:
-    return name.startswith(CONSOLE_PREFIXES)
-
-
 def answerers(sess: Session, request: T.Topic, answers: Iterable[T.Topic]) -> List[str]:
     """Names of the nodes (not consoles) that read ``request`` and write an answer topic (the
     recorder reads every topic and answers none)."""
     readers = {i.node_name for i in sess.node.get_subscriptions_info_by_topic(request.name)}
     writers = {i.node_name for t in answers for i in sess.node.get_publishers_info_by_topic(t.name)}
-    return sorted(n for n in readers & writers if not _console(n))
+    return sorted(n for n in readers & writers if not is_console(n))
 
 
 def reader_matched(sess: Session, sub, topic: T.Topic, writers_of: Iterable[str] = ()) -> bool:

@@ -81,7 +81,7 @@ class Session:
         average 10)."""
         me = self.node.get_name()
         for name, ns in self.node.get_node_names_and_namespaces():
-            if name == me or name.startswith(("deploy_ops", "_")):
+            if name == me or is_console(name):
                 continue
             try:
                 endpoints = (self.node.get_subscriber_names_and_types_by_node(name, ns)
@@ -120,7 +120,7 @@ class Session:
         me = self.node.get_name()
 
         def console(name: str) -> bool:
-            return name == me or name.startswith("deploy_ops") or name.startswith("_")
+            return name == me or is_console(name)
 
         def complete():
             readers = {i.node_name for i in self.node.get_subscriptions_info_by_topic(topic.name)}
@@ -183,6 +183,16 @@ class Session:
         self.executor.shutdown(timeout_sec=1.0)
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.context)
+
+
+#: Node-name prefixes of consoles and test probes (and of the graph's placeholder
+#: ``_NODE_NAME_UNKNOWN_`` for a participant whose node name is not known yet): never a node
+#: of the node set.
+CONSOLE_PREFIXES = ("deploy_ops", "_")
+
+
+def is_console(name: str) -> bool:
+    return name.startswith(CONSOLE_PREFIXES)
 
 
 def readable(topic: T.Topic, text: str) -> bool:

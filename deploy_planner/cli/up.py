@@ -20,6 +20,7 @@ import os
 import signal
 import sys
 import threading
+import time
 
 HELP = "start the node set (planner, evaluators, scheduler, recorder) and keep it running"
 
@@ -81,9 +82,8 @@ def policy(args):
     """The restart policy of every child, from the arguments."""
     from ..nodes.supervisor import RestartPolicy
 
-    return RestartPolicy(respawn=not getattr(args, "no_respawn", False),
-                         delay_s=max(0.0, float(getattr(args, "respawn_delay", 1.0))),
-                         max_restarts=max(0, int(getattr(args, "max_restarts", 5))))
+    return RestartPolicy(respawn=not args.no_respawn, delay_s=max(0.0, float(args.respawn_delay)),
+                         max_restarts=max(0, int(args.max_restarts)))
 
 
 def supervisor(args, on_event=None, env=None, log_dir=None, popen_kwargs=None):
@@ -150,8 +150,6 @@ def main(args) -> int:
         except Exception as exc:  # noqa: BLE001 - supervision works without the report
             print(f"deploy-ops up: no /diagnostics report ({exc!r})", file=sys.stderr, flush=True)
         last = 0.0
-        import time
-
         while not stopping.is_set():
             sup.poll()
             now = time.monotonic()

@@ -215,14 +215,6 @@ def ignore_signals() -> None:
             signal.signal(sig, signal.SIG_IGN)
 
 
-def restore_sigint() -> None:
-    """Ctrl-C/SIGINT raises KeyboardInterrupt even if the parent shell ignored SIGINT
-    (background jobs of a non-interactive shell inherit SIG_IGN)."""
-    import signal
-
-    signal.signal(signal.SIGINT, signal.default_int_handler)
-
-
 def die_with_parent() -> None:
     """When started by a supervisor (``DEPLOY_PLANNER_SUPERVISED=1``, Linux): get SIGTERM
     if the supervisor dies, so that no node outlives a SIGKILLed ``deploy-ops up``."""

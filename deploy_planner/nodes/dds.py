@@ -43,12 +43,17 @@ def _ours(path: Optional[str]) -> Optional[Path]:
     return next((p for p in (LOOPBACK_PROFILE, TIMING_PROFILE) if p == resolved), None)
 
 
+def _chosen_profile(environ: MutableMapping[str, str]) -> Optional[str]:
+    """The Fast DDS profile file the environment names, if any."""
+    return next((environ[v] for v in _VARIABLES if environ.get(v)), None)
+
+
 def discovery_range(environ: MutableMapping[str, str] = os.environ) -> str:
     """The discovery range the user asked for: ``ROS_AUTOMATIC_DISCOVERY_RANGE`` upper-cased,
     LOCALHOST when unset, and LOCALHOST again where use_dds_profile (here or in a parent
     process) replaced it by SYSTEM_DEFAULT."""
     value = (environ.get(RANGE) or "LOCALHOST").strip().upper()
-    chosen = next((environ[v] for v in _VARIABLES if environ.get(v)), None)
+    chosen = _chosen_profile(environ)
     if value == "SYSTEM_DEFAULT" and environ.get(REQUESTED_RANGE) and _ours(chosen) == LOOPBACK_PROFILE:
         return environ[REQUESTED_RANGE]
     return value
@@ -62,7 +67,7 @@ def loopback_only(environ: MutableMapping[str, str] = os.environ) -> bool:
 def use_dds_profile(environ: MutableMapping[str, str] = os.environ) -> Optional[Path]:
     """Point Fast DDS at the package profile of this deployment (module docstring) and return it;
     None, with nothing changed, when the user has chosen a profile file of their own."""
-    chosen = next((environ[v] for v in _VARIABLES if environ.get(v)), None)
+    chosen = _chosen_profile(environ)
     if chosen and _ours(chosen) is None:
         return None
     if loopback_only(environ):
@@ -110,8 +115,7 @@ def domain_in_use(domain: int, bound: Optional[set] = None) -> bool:
     """True when a socket on this machine is bound to one of ``domain``'s ports (a participant,
     or a reservation of :func:`free_domains`)."""
     bound = bound_udp_ports() if bound is None else bound
-    ports = domain_ports(domain)
-    return any(p in bound for p in ports)
+    return not bound.isdisjoint(domain_ports(domain))
 
 
 class DomainLease:
@@ -141,10 +145,11 @@ def free_domains(n: int = 1, start: int = 0, candidates=CANDIDATE_DOMAINS) -> Do
 
     ids, held = [], []
     order = [candidates[(start + k) % len(candidates)] for k in range(len(candidates))]
+    bound = bound_udp_ports()  # once: the bind below still catches a picker that raced us
     for domain in order:
         if len(ids) == n:
             break
-        if domain_in_use(domain):
+        if domain_in_use(domain, bound):
             continue
         s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         try:

@@ -125,22 +125,27 @@ class EvaluatorNode(Node):
         self._requests.start()  # last: its handler uses the state built above
 
     # -- documents --------------------------------------------------------------------------
-    def _store(self, table, text: str) -> None:
+    def _store(self, table, text: str) -> Optional[str]:
+        """Hold ``text`` under its digest (returned; None for a text too large to decode)."""
         if len(text) > MAX_DOCUMENT_CHARS:  # never decodable: not held (64 of them)
             self.counters["oversized"] += 1
-            return
+            return None
+        key = digest(text)
         with self._docs:
-            table[digest(text)] = text
-            table.move_to_end(digest(text))
+            table[key] = text
+            table.move_to_end(key)
             while len(table) > self.keep:
                 table.popitem(last=False)
             self._docs.notify_all()
+        return key
 
     def _on_manifest(self, msg: String) -> None:
-        self._store(self._manifests, msg.data)  # validated when a request needs it
+        key = self._store(self._manifests, msg.data)  # validated when a request needs it
+        if key is None:
+            return
         with self._docs:
             latest_constraints = next(reversed(self._constraints))
-        self._jobs.put(("prepare", (digest(msg.data), latest_constraints)))
+        self._jobs.put(("prepare", (key, latest_constraints)))
 
     def _on_constraints(self, msg: String) -> None:
         self._store(self._constraints, msg.data)
@@ -153,9 +158,9 @@ class EvaluatorNode(Node):
         except msg_adapters.DecodeError as exc:
             publish_error(self, self.pub_errors, exc, T.EVAL_PROBLEM.name, msg.data)
             return
-        self._store(self._constraints, doc.constraints)
-        self._store(self._manifests, doc.manifest)
-        self._jobs.put(("prepare", (digest(doc.manifest), digest(doc.constraints))))
+        keys = (self._store(self._manifests, doc.manifest), self._store(self._constraints, doc.constraints))
+        if None not in keys:
+            self._jobs.put(("prepare", keys))
 
     @staticmethod
     def _key(run_id: str):

@@ -233,8 +233,7 @@ class PlannerNode(Node):
                     self.dispatcher.cancel()
             self._queue.append(job)
             self._wake.notify_all()
-        for old in dropped:  # executor thread: no waiting for acknowledgements here
-            self._bind(old)
+        for old in dropped:  # executor thread: no waiting for acknowledgements here (bound on arrival)
             self._status(old.run_id, "aborted", 0, 0, 0, None, None, ack=False)
 
     def _on_result(self, msg: String) -> None:
@@ -294,7 +293,6 @@ class PlannerNode(Node):
                 return self._next_job() if not self._stop.is_set() else None
             self._queue.popleft()
             self._running = job
-        self._bind(job)
         with self._lock:
             self._last_started = job
         return job
@@ -424,8 +422,7 @@ class PlannerNode(Node):
 
     def _final_status(self, job: Job, state: str) -> None:
         """A terminal status at shutdown, never raising (the middleware may be going away)."""
-        try:
-            self._bind(job)
+        try:  # every job was bound (has its run id) when it arrived
             self._status(job.run_id, state, 0, 0, 0, None, None)
         except Exception as exc:  # noqa: BLE001 - shutting down
             self.get_logger().warning(f"run {job.run_id}: could not publish its {state} status: {exc!r}")

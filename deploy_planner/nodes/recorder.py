@@ -176,7 +176,6 @@ class RecorderNode(Node):
                                     "open the bag after this long even without a manifest")
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.path: Optional[Path] = None
-        self.closed_paths: List[Path] = []
         self.n_received = 0
         self.n_written = 0
         self.n_dropped = 0  # held before the bag opened, beyond PENDING_LIMIT/PENDING_BYTES
@@ -382,7 +381,6 @@ class RecorderNode(Node):
             writer.update_custom_data(self.loss_report())
             with self._lock:
                 writer.close()
-                self.closed_paths.append(self.path)
                 self._writer = None
             self.get_logger().info(f"closed {self.path} ({self.n_written} messages)")
 

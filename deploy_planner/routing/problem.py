@@ -157,9 +157,10 @@ def _shortfall_text(model: RouteModel, s: np.ndarray, stop: int) -> str:
     ly = model.layout
     aboard = model.loaded_propellant - s[ly.PROP]
     need = s[ly.NEED_STOP]
+    short = float(model.shortfall(s)[0])
     leg = "the disposal leg" if stop > model.n_release else f"leg {stop}"
     last = model.n_release + (1 if model.has_disposal else 0)
-    text = f"propellant: {leg} needs {need:.2f} kg, {aboard:.6g} aboard: short by {need - aboard:.2f} kg"
+    text = f"propellant: {leg} needs {need:.2f} kg, {aboard:.6g} aboard: short by {short:.2f} kg"
     if last > stop:
         if last == stop + 1:
             later = "the disposal leg" if model.has_disposal else f"leg {last}"

@@ -73,3 +73,21 @@ class Up:
                 self.proc.wait(timeout=10)
         self.out.close()
         return self.proc.returncode
+
+
+def wait_warm(probe, names, timeout_s):
+    """Wait until the named nodes report on /diagnostics that their kernels are loaded."""
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    warm = set()
+
+    def on_diag(arr):
+        for st in arr.status:
+            values = {kv.key: kv.value for kv in st.values}
+            if st.message == "ready" or float(values.get("warm_up_s", "0")) > 0:
+                warm.add(st.name.rsplit("/", 1)[-1])
+    sub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 50)
+    try:
+        probe.spin_until(lambda: set(names) <= warm, timeout_s, f"{names} warm")
+    finally:
+        probe.node.destroy_subscription(sub)

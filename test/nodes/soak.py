@@ -122,15 +122,13 @@ class Soak:
 
     # -- actions ------------------------------------------------------------------------
     def publish(self, topic, text: str, ack_s: float = 10.0) -> bool:
-        pub = self.probe.publisher(topic)
-        from std_msgs.msg import String
+        """Publish through the probe, counted; whether every reader acknowledged it (a dead
+        reader may hold the acknowledgement until its lease ends: not an error here)."""
         from rclpy.duration import Duration
 
-        msg = String()
-        msg.data = text
-        pub.publish(msg)
+        self.probe.publish(topic, text, ack=False)
         self.fig.sent[topic.name] += 1
-        return pub.wait_for_all_acked(Duration(seconds=ack_s))
+        return self.probe.publisher(topic).wait_for_all_acked(Duration(seconds=ack_s))
 
     def valid_manifest(self) -> None:
         self._n += 1
@@ -241,8 +239,9 @@ class Soak:
         for rid in self._pending_selects:
             fig.selects["answered" if rid in answered else "unanswered"] += 1
         statuses = self.docs(T.STATUS)
+        rejected = {d.get("request_id") for d in errors}
         for rid, run_id in self._pending_cancels.items():
-            if rid in {d.get("request_id") for d in errors}:
+            if rid in rejected:
                 fig.cancels["rejected"] += 1
             elif any(d["run_id"] == run_id and d["state"] == "aborted" for d in statuses):
                 fig.cancels["aborted"] += 1
@@ -266,8 +265,12 @@ class Soak:
         for name, seen in self.seen_at.items():
             missing = collections.Counter(t for _, t in seen) - in_bags[name]
             outage = other = 0
+            seen_times = collections.defaultdict(list)
+            for at, t in seen:
+                if t in missing:
+                    seen_times[t].append(at)
             for text, count in missing.items():
-                times = [at for at, t in seen if t == text][:count]
+                times = seen_times[text][:count]
                 for at in times:
                     if any(a <= at <= (b if b is not None else float("inf")) for a, b in self.outages):
                         outage += 1
@@ -284,12 +287,12 @@ def _reported_losses(path) -> Dict[str, int]:
     """Per topic, what a closed bag's recorder reported it could not record: messages lost
     (sequence gaps, DDS message-lost events) and messages a writer published before its first
     one reached the recorder (bag metadata custom_data; a killed recorder's bag has none)."""
-    from deploy_planner.recording import BagError, BagReader
+    from deploy_planner.recording import BagReader
 
     try:
         with BagReader(path) as reader:
             meta = reader.metadata() or {}
-    except (BagError, Exception):  # noqa: BLE001 - a killed bag has no summary to read
+    except Exception:  # noqa: BLE001 - a killed bag has no summary to read (BagError and others)
         return {}
     custom = meta.get("custom_data") or {}
     out: Dict[str, int] = collections.Counter()

@@ -15,30 +15,13 @@ from deploy_planner.cli.replay import read_messages
 from msg_adapters import topics as T
 
 from .conftest import ROOT
+from .helpers import wait_warm
 
 BAG = ROOT / "bags" / "seed000_4_4_1_leo6_small_analytical.mcap"
 
 
 def _recorded(topic):
     return [json.loads(m.text) for m in read_messages(BAG) if m.topic == topic]
-
-
-def _wait_warm(probe, names, timeout_s):
-    """Wait until the named nodes report on /diagnostics that their kernels are loaded."""
-    from diagnostic_msgs.msg import DiagnosticArray
-
-    warm = set()
-
-    def on_diag(arr):
-        for st in arr.status:
-            values = {kv.key: kv.value for kv in st.values}
-            if st.message == "ready" or float(values.get("warm_up_s", "0")) > 0:
-                warm.add(st.name.rsplit("/", 1)[-1])
-    sub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 50)
-    try:
-        probe.spin_until(lambda: set(names) <= warm, timeout_s, f"{names} warm")
-    finally:
-        probe.node.destroy_subscription(sub)
 
 
 def test_bags_are_small():
@@ -67,7 +50,7 @@ def test_replay_into_a_live_node_set(nodes, probe):
     nodes.start("scheduler")
     probe.wait_readers(T.MANIFEST, ["planner", "evaluator_1", "scheduler"], 60)
     probe.wait_writers(T.EVAL_RESULT, ["evaluator_1"], 30)
-    _wait_warm(probe, ["planner", "evaluator_1"], 120)  # not while the kernels load (CPU-bound)
+    wait_warm(probe, ["planner", "evaluator_1"], 120)  # not while the kernels load (CPU-bound)
     out = subprocess.run([sys.executable, "-m", "deploy_planner.cli", "replay", str(BAG), "--rate", "0",
                           "--wait", "30", "--readers", "3"], capture_output=True, text=True, timeout=60, env=nodes.env,
                          cwd=str(ROOT))

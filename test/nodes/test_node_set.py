@@ -9,7 +9,7 @@ import pytest
 
 from msg_adapters import topics as T
 
-from .helpers import local_front, scenario, texts
+from .helpers import local_front, scenario, texts, wait_warm
 
 ALL = ("planner", "evaluator_1", "scheduler", "recorder")
 
@@ -25,27 +25,12 @@ def _start(nodes, probe, evaluators=1, planner_params=None, recorder_path=None):
     readers = ["planner", "scheduler", *names] + (["recorder"] if recorder_path else [])
     probe.wait_readers(T.MANIFEST, readers, 60)
     probe.wait_writers(T.EVAL_RESULT, names, 30)
-    _wait_ready(probe, names)  # a short eval_timeout_s re-dispatched the first batch of a warming evaluator
+    wait_warm(probe, names, 120)  # a short eval_timeout_s re-dispatched the first batch of a warming evaluator
     if recorder_path is not None:  # the planner's first status once preceded the recorder's match
         from .test_recorder import RecorderDiagnostics
         probe.wait_writers(T.STATUS, ["planner"], 30)
         RecorderDiagnostics(probe).wait_matched(list(T.TOPICS.values()), with_probe=False)
     return names
-
-
-def _wait_ready(probe, names, timeout_s=120.0):
-    """Until each evaluator reports ``ready`` (kernels loaded) on /diagnostics."""
-    from diagnostic_msgs.msg import DiagnosticArray
-
-    ready = set()
-
-    def on_diag(arr):
-        ready.update(st.name.rsplit("/", 1)[-1] for st in arr.status if st.message == "ready")
-    sub = probe.node.create_subscription(DiagnosticArray, "/diagnostics", on_diag, 50)
-    try:
-        probe.spin_until(lambda: set(names) <= ready, timeout_s, f"{names} ready")
-    finally:
-        probe.node.destroy_subscription(sub)
 
 
 def _publish(probe, manifest, constraints):
