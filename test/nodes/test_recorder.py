@@ -216,12 +216,22 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
         for msg in reader:
             got.setdefault(msg.topic, []).append(msg.text)
         custom = reader.metadata()["custom_data"]
+    # The bag is read in log-time order, and log time is the DDS reception time: a sample
+    # repaired by retransmission is received after later ones of its writer (DDS hands them
+    # over in order; seen in 3 of 15 runs of the burst below, one sample 250 places on).
+    # So: every message once, compared in the writer's order.
+    def in_writer_order(recorded, texts_sent):
+        position = {t: k for k, t in enumerate(texts_sent)}
+        assert len(set(recorded)) == len(recorded), "a message recorded twice"
+        assert all(t in position for t in recorded), "a message nobody sent"
+        return sorted(recorded, key=position.__getitem__)
+
     for name, texts_sent in sent.items():
-        assert got[name][:len(texts_sent)] == texts_sent, name  # every one, in order
+        assert in_writer_order(got[name][:len(texts_sent)], texts_sent) == texts_sent, name
     assert got[T.STATUS.name][-1] == _status(-1)
     recorded_of_burst = got[T.STATUS.name][len(sent[T.STATUS.name]):-1]
     kept = set(recorded_of_burst)
-    assert recorded_of_burst == [t for t in lost_burst if t in kept]  # in order, no duplicates
+    assert in_writer_order(recorded_of_burst, lost_burst) == [t for t in lost_burst if t in kept]
     lost = len(lost_burst) - len(recorded_of_burst)
     assert lost > 0, "the stopped recorder lost nothing: the test did not test loss reporting"
     for key in ("messages_lost_by_topic", "sequence_gaps_by_topic", "dds_messages_lost_by_topic"):
