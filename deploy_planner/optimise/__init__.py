@@ -8,6 +8,8 @@ Public surface:
   on a :class:`RouteProblem`;
 * :func:`paco` / :class:`PacoSettings` - seed 001 P-ACO outer loop with MOPSO inner loop
   on a :class:`RouteProblem`;
+* :func:`beam_search` / :class:`BeamSettings` / :func:`beam_evaluation_bound` - multi-objective
+  beam search over release orders with per-leg search and a MOPSO polish (issue 14 item 3);
 * :class:`Progress` (per-generation status; a callback returning False cancels),
   :class:`Result` / :class:`RouteResult`;
 * :class:`BlockEncoding` (order rank or Lehmer digits + leg variables),
@@ -16,6 +18,7 @@ Public surface:
 See ``docs/optimisers.md``.
 """
 from ._common import Progress, Result, RouteResult, Variables
+from .beam import BeamSettings, beam_evaluation_bound, beam_search
 from .bounding import bounding, pareto_bounding
 from .branch_and_bound import BranchAndBoundSettings, branch_and_bound
 from .encoding import BlockEncoding
@@ -27,4 +30,5 @@ __all__ = [
     "Progress", "Result", "RouteResult", "Variables", "bounding", "pareto_bounding",
     "BranchAndBoundSettings", "branch_and_bound", "BlockEncoding", "MopsoSettings", "Swarm",
     "mopso", "RouteProblem", "PacoSettings", "paco", "select_tour_point",
+    "BeamSettings", "beam_search", "beam_evaluation_bound",
 ]
