@@ -28,6 +28,7 @@ from .astro.epochs import iso_to_jd
 from .model import Constraints, Manifest, ModelError, Plan
 from .optimise import (BranchAndBoundSettings, MopsoSettings, PacoSettings, Progress,
                        branch_and_bound, mopso, paco)
+from .optimise.budget import Budget, BudgetGuard
 from .optimise.encoding import BlockEncoding
 from .routing import legs as _legs
 from .routing.problem import DeploymentProblem, build_plans_and_states
@@ -50,6 +51,8 @@ MAX_N_DIV = 1_000
 MAX_BRANCHES = 10_000
 #: Most route evaluations one run may make (an upper bound computed before it starts).
 MAX_EVALUATIONS = 1_000_000
+#: Longest wall-time budget of one run (optimiser.budget.wall_s): one day.
+MAX_WALL_S = 86_400.0
 #: Most complete Lambert revolutions tried per impulsive leg (each adds two solves).
 MAX_LAMBERT_REVS = 20
 #: Most threads for a population's shape-based legs.
@@ -81,6 +84,11 @@ class RunInfo:
     counters: dict = field(default_factory=dict)
     #: routes of the front dropped because their mission would end after year 9999 (undatable)
     n_undatable: int = 0
+    #: the run's budget (optimiser.budget: wall_s [s], evaluations), {} when unlimited
+    budget: dict = field(default_factory=dict)
+    #: why the run stopped before its settings' end: "wall_s" or "evaluations" (budget spent),
+    #: "cancelled" (the progress callback said stop), None (ran to the end of its settings)
+    stopped_by: Optional[str] = None
 
 
 def load_scenario(path) -> Tuple[Manifest, Constraints]:
@@ -186,6 +194,8 @@ assert set(_LEG_BOUNDS) == set(LEG_VARIABLES)
 OPTIMISER_RULES = ("obj", {
     "algorithm": ("enum", ALGORITHMS),
     "seed": _int(0, 2 ** 53),
+    "budget": _null(("obj", {"wall_s": _null(_num(0.0, MAX_WALL_S, lo_open=True)),
+                             "evaluations": _null(_int(1, MAX_EVALUATIONS))})),
     "mopso": _MOPSO,
     "hybrid": ("obj", {
         "r": _int(1, 1000),
@@ -342,9 +352,19 @@ def check_optimiser(opt: dict) -> None:
         raise ModelError(exc.field, exc.reason, "constraints") from None
     except (TypeError, ValueError) as exc:
         raise ModelError(f"optimiser.{algo}", str(exc), "constraints") from None
+    if run_budget(opt).limited:  # the budget bounds the run, whatever its settings would make
+        return
     n = evaluation_budget(algo, settings, None)
     if n > MAX_EVALUATIONS:
         _fail(f"optimiser.{algo}", _budget_words(algo, n))
+
+
+def run_budget(opt: dict) -> Budget:
+    """The run's :class:`Budget` from ``optimiser.budget`` (checked by :func:`check_optimiser`)."""
+    b = opt.get("budget") or {}
+    wall, evals = b.get("wall_s"), b.get("evaluations")
+    return Budget(wall_s=None if wall is None else float(wall),
+                  evaluations=None if evals is None else int(evals))
 
 
 def evaluation_budget(algo: str, settings, n_release: Optional[int]) -> int:
@@ -416,7 +436,7 @@ def check_inputs(manifest: Manifest, constraints: Constraints) -> None:
             _fail(field_path("max_release_days", sid), "no satellite of the manifest has this id")
     algo = opt.get("algorithm", "hybrid")
     total = evaluation_budget(algo, _settings(algo, opt), n if n_release is None else n_release)
-    if total > MAX_EVALUATIONS:
+    if total > MAX_EVALUATIONS and not run_budget(opt).limited:
         _fail(f"optimiser.{algo}", _budget_words(algo, total) + f" for {n} satellites")
 
 
@@ -436,7 +456,9 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     """Optimise the release order and legs; return the front's plans (by propellant) and run info.
 
     ``progress(Progress)`` is called after every generation; returning False cancels
-    the run (the front found so far is returned, ``RunInfo.cancelled`` set).
+    the run (the front found so far is returned, ``RunInfo.cancelled`` set). A spent
+    ``optimiser.budget`` (wall seconds, evaluations; checked after every batch) also ends the
+    run with the front found so far, ``RunInfo.stopped_by`` naming the limit.
     ``wrap_problem(DeploymentProblem) -> problem`` (optional) replaces the problem the
     optimiser evaluates through (``evaluate`` / ``evaluate_partial``), e.g. by one that
     sends the batches to remote evaluators (deploy_planner.nodes.remote); it must return
@@ -454,7 +476,9 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     if wrap_problem is not None:
         problem = wrap_problem(problem)
     algo, settings = optimiser_settings(constraints.optimiser)
+    budget = run_budget(constraints.optimiser)
     t0 = time.perf_counter()
+    progress = guard = BudgetGuard(budget, progress)
     if algo == "mopso":
         enc = BlockEncoding(np.arange(model.N), model.N, model.leg_lower, model.leg_upper,
                             model.leg_integer)
@@ -496,8 +520,10 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
     plans = [plans[q] for q in idx]
     S = S[idx] if plans else None
+    stopped_by = (guard.stopped_by or "cancelled") if cancelled else None
     info = RunInfo(algorithm=algo, seed=int(seed), n_evaluations=int(n_eval), wall_time_s=wall,
-                   cancelled=bool(cancelled), history=list(history), leg_variables=list(model.free),
+                   cancelled=stopped_by == "cancelled", history=list(history),
+                   leg_variables=list(model.free), budget=budget.as_dict(), stopped_by=stopped_by,
                    settings=dict(constraints.optimiser),
                    total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [],
                    counters=counters, n_undatable=n_undatable)
@@ -541,6 +567,6 @@ def _archive_rows(arch, res):
     return np.asarray(orders), np.asarray(legs)
 
 
-__all__ = ["ALGORITHMS", "EPOCH_MAX", "EPOCH_MIN", "MAX_EVALUATIONS", "OPTIMISER_RULES", "RunInfo",
-           "check_inputs", "check_optimiser", "evaluation_budget", "load_scenario",
-           "optimiser_settings", "plan"]
+__all__ = ["ALGORITHMS", "EPOCH_MAX", "EPOCH_MIN", "MAX_EVALUATIONS", "MAX_WALL_S", "OPTIMISER_RULES",
+           "RunInfo", "check_inputs", "check_optimiser", "evaluation_budget", "load_scenario",
+           "optimiser_settings", "plan", "run_budget"]

@@ -243,3 +243,48 @@ def test_scenario_files_reject_unknown_top_level_keys(tmp_path):
         load_scenario(path)
     assert (err.value.path, err.value.reason) == ("$.constraint", "unknown field of a scenario; "
                                                                   "known: constraints, manifest")
+
+
+# -- budgets in wall time and evaluations (issue 14 item 1) ----------------------------------
+
+def _long_mopso(budget):
+    return Constraints(optimiser={"algorithm": "mopso", "leg_variables": FIXED, "budget": budget,
+                                  "mopso": {"n_particles": 10, "n_generations": 100_000}})
+
+
+def test_a_spent_evaluation_budget_ends_the_run_with_its_front():
+    man = leo_manifest(4)
+    plans, info = plan(man, _long_mopso({"evaluations": 45}), seed=0)
+    # checked after every generation of 10: stops at the first boundary at or past 45
+    assert info.n_evaluations == 50 and info.stopped_by == "evaluations" and not info.cancelled
+    assert plans and info.budget == {"evaluations": 45}
+    assert_consistent(plans, man)
+
+
+def test_a_spent_wall_budget_ends_the_run_and_settings_beyond_the_limit_are_accepted():
+    man = leo_manifest(4)
+    # 10 x 100001 evaluations is over MAX_EVALUATIONS: accepted because the budget bounds the run
+    plans, info = plan(man, _long_mopso({"wall_s": 0.5}), seed=0)
+    assert info.stopped_by == "wall_s" and plans and 0.5 <= info.wall_time_s < 5.0
+    with pytest.raises(ModelError) as err:  # without a budget, the settings' count is the limit
+        plan(man, _long_mopso(None), seed=0)
+    assert err.value.field == "optimiser.mopso"
+
+
+def test_a_run_within_its_budget_is_not_marked_stopped():
+    plans, info = plan(leo_manifest(4), Constraints(optimiser={
+        "algorithm": "mopso", "leg_variables": FIXED, "budget": {"wall_s": 600},
+        "mopso": {"n_particles": 4, "n_generations": 2}}), seed=0)
+    assert info.stopped_by is None and info.n_evaluations == 12
+
+
+@pytest.mark.parametrize("budget,field,words", [
+    ({"wall_s": 0}, "optimiser.budget.wall_s", "must be a number > 0 and <= 86400, got 0"),
+    ({"wall_s": "10"}, "optimiser.budget.wall_s", "must be a number > 0 and <= 86400, got '10'"),
+    ({"evaluations": 2.5}, "optimiser.budget.evaluations", "must be an integer from 1 to 1000000, got 2.5"),
+    ({"minutes": 1}, "optimiser.budget.minutes", "unknown field; known: evaluations, wall_s"),
+])
+def test_bad_budgets_name_their_field(budget, field, words):
+    with pytest.raises(ModelError) as err:
+        planning.check_optimiser({"budget": budget})
+    assert (err.value.field, err.value.reason, err.value.document) == (field, words, "constraints")
