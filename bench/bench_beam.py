@@ -28,8 +28,9 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from deploy_planner.optimise import BeamSettings, MopsoSettings, beam_evaluation_bound, beam_search  # noqa: E402
+from deploy_planner.optimise import BeamSettings, beam_evaluation_bound, beam_search  # noqa: E402
 from deploy_planner.planning import load_scenario  # noqa: E402
+from deploy_planner.routing.pareto import hypervolume_2d  # noqa: E402
 from deploy_planner.routing.problem import DeploymentProblem, build_plans_and_states  # noqa: E402
 from deploy_planner.routing.route import RouteModel  # noqa: E402
 
@@ -50,9 +51,10 @@ def settings_from(args) -> BeamSettings:
 
 def one_run(model: RouteModel, settings: BeamSettings, seed: int):
     problem = DeploymentProblem(model)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = beam_search(problem, settings, seed=seed)
     wall = time.perf_counter() - t0
+    res.extra["cpu_s"] = time.process_time() - c0
     plans, S = build_plans_and_states(model, res.orders, res.leg_vars)
     return res, plans, S, wall
 
@@ -67,6 +69,8 @@ def main(argv=None):
     ap.add_argument("--target", type=float, nargs=2, metavar=("KG", "DAYS"),
                     help="also print the least propellant of a feasible plan within DAYS "
                          "and whether one weakly dominates (KG, DAYS)")
+    ap.add_argument("--ref", type=float, nargs=2, metavar=("KG", "DAYS"),
+                    help="also print the hypervolume of the feasible plans' (propellant, duration)")
     ap.add_argument("--polish-particles", type=int)
     ap.add_argument("--polish-generations", type=int)
     args = ap.parse_args(argv)
@@ -79,13 +83,13 @@ def main(argv=None):
     print(f"{Path(args.scenario).name}: N={model.N}, n_release={model.n_release}, k={model.k}, "
           f"settings {settings}")
     print(f"evaluation bound {beam_evaluation_bound(settings, model.N, model.n_release)}")
-    best, walls, hits = [], [], []
+    best, walls, hits, hvs = [], [], [], []
     for seed in args.seeds:
         res, plans, S, wall = one_run(model, settings, seed)
         walls.append(wall)
         feas = [q for q, p in enumerate(plans) if p.feasible]
         src = res.extra["source"]
-        line = (f"seed {seed}: {wall:6.1f} s, {res.n_evaluations} evaluations, front {len(plans)} "
+        line = (f"seed {seed}: {wall:6.1f} s (cpu {res.extra['cpu_s']:.1f} s), {res.n_evaluations} evaluations, front {len(plans)} "
                 f"({len(feas)} feasible, {src.count('polish')} from the polish)")
         if delta_v:
             dv = min((float(S[q, model.layout.DV]) for q in feas), default=float("nan"))
@@ -99,6 +103,11 @@ def main(argv=None):
             line += ", fastest: " + "; ".join(f"{plans[q].propellant:.2f} kg / {plans[q].duration:.1f} d"
                                               for q in fast)
             best.append(plans[fast[0]].duration if fast else float("nan"))
+            if args.ref is not None:
+                pts = np.array([[plans[q].propellant, plans[q].duration] for q in feas]).reshape(-1, 2)
+                hv = hypervolume_2d(pts, np.array(args.ref)) if len(pts) else 0.0
+                hvs.append(hv)
+                line += f"; hypervolume {hv:.1f} kg d"
             if args.target is not None:
                 kg, days = args.target
                 within = [plans[q].propellant for q in feas if plans[q].duration <= days]
@@ -107,6 +116,8 @@ def main(argv=None):
                 line += f"; least propellant within {days:g} d: {least:.2f} kg"
         print(line, flush=True)
     what = "delta-v [km/s]" if delta_v else "fastest feasible duration [d]"
+    if hvs:
+        print(f"hypervolume at {tuple(args.ref)}: mean {np.mean(hvs):.1f}, min {np.min(hvs):.1f}")
     if hits:
         print(f"runs with a plan weakly dominating {tuple(args.target)}: {sum(hits)}/{len(hits)}")
     print(f"{what}: best {np.nanmin(best):.3f}, mean {np.nanmean(best):.3f}; wall mean "

@@ -34,7 +34,8 @@ cumulative objectives F (2,) and the problem's opaque end state. Level ``d``
 
 The last level (``n_levels`` = the problem's ``n_release`` if it has one, else
 N) keeps at most ``archive_size`` complete routes, chosen like a beam
-(deterministically: fronts in turn, the last cut by crowding). When ``n_release < N`` the routes are completed by the unreleased
+(deterministically: fronts in turn, the last cut by crowding). When
+``n_release < N`` the routes are completed by the unreleased
 satellites in index order (their legs are not flown, so F does not change;
 one batch re-evaluates them).
 
@@ -98,7 +99,7 @@ class BeamSettings:
             ``evaluate_partial`` call; None = only for a DeploymentProblem.
     """
 
-    width: int = 16
+    width: int = 24
     leg_samples: int = 24
     refine_rounds: int = 2
     refine_samples: int = 12
@@ -232,6 +233,31 @@ def _select(F: np.ndarray, width: int, stochastic: bool, pressure: float,
     return np.sort(np.concatenate([elite, idx[take]]))
 
 
+def grouped_non_dominated(group: np.ndarray, F: np.ndarray):
+    """Non-dominated rows of F (n, 2) within each group (group (n,) integer labels).
+
+    Returns ``(rows, starts)``: the kept row indices sorted by (group, F[:, 0],
+    F[:, 1]) and, per distinct group in increasing label order, the offset of its
+    first kept row in ``rows`` (length G + 1; a group without a finite row has an
+    empty slice). Same rule as :func:`~deploy_planner.routing.pareto.non_dominated_mask`
+    (non-finite rows never kept, exact duplicates once), in one pass for all groups:
+    F[:, 1] is replaced by its dense rank and offset by ``-group_rank * n_ranks``, so a
+    single running minimum restarts at every group.
+    """
+    group = np.asarray(group, dtype=np.int64)
+    labels, gid = np.unique(group, return_inverse=True)
+    fin = np.flatnonzero(np.isfinite(F).all(axis=1))
+    if fin.size == 0:
+        return np.zeros(0, np.int64), np.zeros(labels.size + 1, np.int64)
+    o = fin[np.lexsort((F[fin, 1], F[fin, 0], gid[fin]))]
+    _, rank = np.unique(F[o, 1], return_inverse=True)
+    v = rank.astype(np.int64) - gid[o].astype(np.int64) * (int(rank.max()) + 1)
+    before = np.concatenate(([np.iinfo(np.int64).max], np.minimum.accumulate(v)[:-1]))
+    rows = o[v < before]
+    starts = np.searchsorted(gid[rows], np.arange(labels.size + 1))
+    return rows, starts
+
+
 def _thin(F: np.ndarray, idx: np.ndarray, n: int) -> np.ndarray:
     """At most ``n`` of the rows ``idx`` (one front), evenly spread along F[:, 0]."""
     if idx.size <= n:
@@ -287,7 +313,7 @@ class _Evaluator:
             F[:] = sanitise(Fi, n)
             if len(st) != n:
                 raise ValueError("evaluate_partial must return one end state per row")
-            states = [st[i] for i in range(n)]
+            states = st if isinstance(st, np.ndarray) else [st[i] for i in range(n)]
         else:
             for p in np.unique(pidx):
                 rows = np.flatnonzero(pidx == p)
@@ -300,6 +326,13 @@ class _Evaluator:
         self.n_eval += n
         self.n_failed += int((~np.isfinite(F).all(axis=1)).sum())
         return F, states
+
+
+def _join(a, b):
+    """Concatenate two state sequences (arrays of state rows, or lists)."""
+    if isinstance(a, np.ndarray) and isinstance(b, np.ndarray):
+        return np.concatenate([a, b])
+    return list(a) + list(b)
 
 
 def _use_stack(problem, flag: Optional[bool]) -> bool:
@@ -401,13 +434,9 @@ class _Run:
     def _group_prune(cand: list, F: np.ndarray) -> np.ndarray:
         """Indices of candidates not dominated within their (released set, last satellite)."""
         groups: dict = {}
-        for i, c in enumerate(cand):
-            groups.setdefault((c.mask, c.order[-1]), []).append(i)
-        keep = []
-        for rows in groups.values():
-            rows = np.array(rows)
-            keep.extend(rows[non_dominated_mask(F[rows])].tolist())
-        return np.array(sorted(keep), dtype=np.int64)
+        label = np.array([groups.setdefault((c.mask, c.order[-1]), len(groups)) for c in cand],
+                         dtype=np.int64)
+        return np.sort(grouped_non_dominated(label, F)[0])
 
     # -- one level ----------------------------------------------------------------------------
     def _level(self, beam: list, d: int, last: bool) -> list:
@@ -433,30 +462,31 @@ class _Run:
             if self.cancelled:
                 break
             sigma = s.refine_sigma * s.refine_shrink ** (r - 1) * (self.hi - self.lo)
-            base = []
-            for c in range(C):
-                rows = np.flatnonzero(rchild == c)
-                nd = rows[non_dominated_mask(F[rows])]
-                if nd.size == 0:
-                    nd = rows
-                base.append(nd[self.rng.integers(0, nd.size, s.refine_samples)])
-            base = np.concatenate(base)
+            # every child's non-dominated samples (a child without any: its first samples)
+            rows, starts = grouped_non_dominated(rchild, F)
+            count = np.diff(starts)
+            first = np.arange(C) * L
+            pick = np.floor(self.rng.random((C, s.refine_samples)) * np.where(count, count, L)[:, None])
+            pick = pick.astype(np.int64)
+            base = np.where(count[:, None] > 0, rows[np.minimum(starts[:-1, None] + pick, rows.size - 1)]
+                            if rows.size else 0, first[:, None] + pick).reshape(-1)
             Xn = self.leg_var.clip(X[base] + self.rng.normal(size=(base.size, k)) * sigma)
             newc = rchild[base]
             Fn, stn = self.ev.run(beam, cp[newc], cs[newc][:, None], Xn)
             level_eval += Fn.shape[0]
             rchild = np.concatenate([rchild, newc])
-            X, F, st = np.vstack([X, Xn]), np.vstack([F, Fn]), st + stn
+            X, F, st = np.vstack([X, Xn]), np.vstack([F, Fn]), _join(st, stn)
             self._report(stage, F[non_dominated(F)], last, {"level": d, "round": r,
                                                             "parents": len(beam), "children": C})
         cand = []
+        rows, starts = grouped_non_dominated(rchild, F)
         for c in range(C):
-            rows = np.flatnonzero(rchild == c)
-            nd = _thin(F, rows[non_dominated_mask(F[rows])], s.children_per_leg)
+            nd = _thin(F, rows[starts[c]:starts[c + 1]], s.children_per_leg)
             par, j = beam[cp[c]], int(cs[c])
             for i in nd:
+                state = st[i].copy() if isinstance(st, np.ndarray) else st[i]  # not a view of the batch
                 cand.append(_Node(par.order + (j,), np.concatenate([par.legs, X[i]]), F[i].copy(),
-                                  st[i], par.mask | (1 << j)))
+                                  state, par.mask | (1 << j)))
         self.levels.append({"level": d, "parents": len(beam), "children": int(C),
                             "candidates": len(cand), "evaluations": int(level_eval)})
         return cand

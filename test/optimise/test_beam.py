@@ -8,7 +8,8 @@ import pytest
 
 from deploy_planner.model import Constraints, Manifest, Orbit, Satellite, Vehicle
 from deploy_planner.optimise import BeamSettings, MopsoSettings, beam_evaluation_bound, beam_search
-from deploy_planner.routing.pareto import non_dominated
+from deploy_planner.optimise.beam import grouped_non_dominated
+from deploy_planner.routing.pareto import non_dominated, non_dominated_mask
 from deploy_planner.routing.problem import DeploymentProblem
 
 from .conftest import Truth
@@ -52,6 +53,22 @@ def test_settings_are_checked():
             BeamSettings(**bad)
 
 
+def test_grouped_non_dominated_equals_per_group_filtering():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        n = int(rng.integers(1, 60))
+        group = rng.integers(0, int(rng.integers(1, 8)), n) * 3 - 2
+        F = np.round(rng.random((n, 2)) * 4) / 4          # ties and duplicates
+        F[rng.random(n) < 0.1] = np.inf
+        F[rng.random(n) < 0.05, 0] = np.nan
+        rows, starts = grouped_non_dominated(group, F)
+        for q, label in enumerate(np.unique(group)):
+            idx = np.flatnonzero(group == label)
+            mine = rows[starts[q]:starts[q + 1]]
+            assert set(mine.tolist()) == set(idx[non_dominated_mask(F[idx])].tolist())
+            assert (np.diff(F[mine, 0]) >= 0).all()
+
+
 def test_finds_the_brute_force_extremes_of_a_synthetic_problem(truth5):
     res = beam_search(truth5.problem, BeamSettings(), seed=0, ref_point=truth5.ref)
     for c in (0, 1):   # least propellant and shortest duration of all 6 x 3**5 routes
@@ -59,7 +76,7 @@ def test_finds_the_brute_force_extremes_of_a_synthetic_problem(truth5):
         r = np.argmin(res.F[:, c])
         assert res.F[r, c] == pytest.approx(truth5.F[t, c], rel=1e-12)
         assert res.orders[r].tolist() == truth5.orders[t].tolist()
-    assert truth5.ratio(res.F) > 0.98        # measured 0.995
+    assert truth5.ratio(res.F) > 0.98        # measured 0.998
     assert is_permutation(res.orders, 5)
     np.testing.assert_allclose(fresh_F(truth5.problem, res), res.F, rtol=1e-12)
     assert [h.stage for h in res.history[:2]] == ["beam level 1/5"] * 2
