@@ -450,9 +450,68 @@ def _document_of(field_name: str) -> str:
 ProgressCallback = Callable[[Progress], Optional[bool]]
 
 
+#: Shortest interval between two interim fronts handed to ``plan(on_front=...)`` [s].
+FRONT_PERIOD_S = 2.0
+
+FrontCallback = Callable[[List[Plan], Progress], None]
+
+
+class _InterimFronts:
+    """The fronts handed out during a run (``plan(on_front=...)``), at most one per ``period_s``.
+
+    Keeps the non-dominated union of every route it handed out, so that the final front can be
+    merged with it: the final front then weakly dominates every interim one (an optimiser's
+    archive may drop a point by crowding after it was published).
+    """
+
+    def __init__(self, model: RouteModel, on_front: FrontCallback, period_s: float, decode=None):
+        self.model, self.on_front, self.period_s, self.decode = model, on_front, period_s, decode
+        self.last = -math.inf
+        self.orders = np.zeros((0, model.N), np.int64)
+        self.legs = np.zeros((0, model.N * model.k))
+        self.n_published = 0
+
+    def __call__(self, p: Progress) -> None:
+        now = time.monotonic()
+        if p.front is None or now - self.last < self.period_s:
+            return
+        rows = p.front()
+        orders, legs = self.decode(rows[0]) if self.decode is not None else rows[:2]
+        if not len(orders):
+            return
+        self.last = now
+        counters = dict(self.model.counters)  # they count the optimisation's leg-model calls
+        try:
+            plans, orders, legs = _front_plans(self.model, np.vstack([self.orders, orders]),
+                                               np.vstack([self.legs, legs]))
+        finally:
+            self.model.counters.clear()
+            self.model.counters.update(counters)
+        self.orders, self.legs = orders, legs
+        self.n_published += 1
+        self.on_front(plans, p)
+
+
+def _front_plans(model: RouteModel, orders, legs):
+    """(plans sorted by propellant, orders, legs) of the non-dominated distinct datable routes."""
+    from .routing.pareto import non_dominated
+
+    orders, legs = _unique_routes(model, orders, legs)
+    orders, legs, _ = _datable_routes(model, orders, legs)
+    if not len(orders):
+        return [], orders, legs
+    S, _ = model.advance(model.initial_state(), orders, legs)
+    keep = non_dominated(model.objectives(S))
+    orders, legs = orders[keep], legs[keep]
+    plans, _ = build_plans_and_states(model, orders, legs)
+    idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
+    return [plans[q] for q in idx], orders[idx], legs[idx]
+
+
 def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: int = 0,
          progress: Optional[ProgressCallback] = None,
-         wrap_problem: Optional[Callable] = None) -> Tuple[List[Plan], RunInfo]:
+         wrap_problem: Optional[Callable] = None, on_front: Optional[FrontCallback] = None,
+         front_period_s: float = FRONT_PERIOD_S) -> Tuple[List[Plan], RunInfo]:
     """Optimise the release order and legs; return the front's plans (by propellant) and run info.
 
     ``progress(Progress)`` is called after every generation; returning False cancels
@@ -463,6 +522,9 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     optimiser evaluates through (``evaluate`` / ``evaluate_partial``), e.g. by one that
     sends the batches to remote evaluators (deploy_planner.nodes.remote); it must return
     the same objectives.
+    ``on_front(plans, progress)`` (optional) receives the improving front during the run, at
+    most once per ``front_period_s`` and only while the optimiser holds complete routes; the
+    returned front then weakly dominates every front handed out (they are merged into it).
     """
     constraints = constraints or Constraints()
     check_inputs(manifest, constraints)
@@ -478,10 +540,14 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
     algo, settings = optimiser_settings(constraints.optimiser)
     budget = run_budget(constraints.optimiser)
     t0 = time.perf_counter()
-    progress = guard = BudgetGuard(budget, progress)
+    enc = BlockEncoding(np.arange(model.N), model.N, model.leg_lower, model.leg_upper,
+                        model.leg_integer) if algo == "mopso" else None
+    fronts = None
+    if on_front is not None:
+        fronts = _InterimFronts(model, on_front, front_period_s,
+                                decode=None if enc is None else enc.decode)
+    progress = guard = BudgetGuard(budget, _chain(progress, fronts))
     if algo == "mopso":
-        enc = BlockEncoding(np.arange(model.N), model.N, model.leg_lower, model.leg_upper,
-                            model.leg_integer)
 
         def evaluate(X):
             orders, legs = enc.decode(X)
@@ -508,8 +574,13 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
         else:
             orders, legs = res.orders, res.leg_vars
         history, n_eval, cancelled = res.history, res.n_evaluations, res.cancelled
+    counters = dict(model.counters)  # the optimisation's leg-model calls (not the merge's)
+    if fronts is not None and fronts.n_published:
+        orders = np.asarray(orders, np.int64).reshape(-1, model.N)
+        legs = np.asarray(legs, float).reshape(orders.shape[0], model.N * model.k)
+        orders, legs = np.vstack([orders, fronts.orders]), np.vstack([legs, fronts.legs])
+        orders, legs = _front_plans(model, orders, legs)[1:]
     wall = time.perf_counter() - t0
-    counters = dict(model.counters)
     orders, legs = _unique_routes(model, orders, legs)
     n_undatable = 0
     try:
@@ -528,6 +599,19 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
                    total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [],
                    counters=counters, n_undatable=n_undatable)
     return plans, info
+
+
+def _chain(progress: Optional[ProgressCallback], fronts: Optional[_InterimFronts]):
+    """One progress callback: the caller's (its False cancels), then the interim fronts."""
+    if fronts is None:
+        return progress
+
+    def call(p: Progress):
+        if progress is not None and progress(p) is False:
+            return False
+        fronts(p)
+        return True
+    return call
 
 
 def _unique_routes(model: RouteModel, orders, legs):

@@ -288,3 +288,44 @@ def test_bad_budgets_name_their_field(budget, field, words):
     with pytest.raises(ModelError) as err:
         planning.check_optimiser({"budget": budget})
     assert (err.value.field, err.value.reason, err.value.document) == (field, words, "constraints")
+
+
+# -- interim fronts (issue 14 item 2) ----------------------------------------------------------
+
+def _weakly_dominated_by(point, front):
+    return any(q[0] <= point[0] + 1e-12 and q[1] <= point[1] + 1e-12 for q in front)
+
+
+@pytest.mark.parametrize("algo,opt", [
+    ("mopso", {"mopso": {"n_particles": 8, "n_generations": 12, "repository_size": 3}}),
+    ("hybrid", {"hybrid": {"r": 2, "n_particles": [6, 4], "n_generations": [3, 5]}}),
+    ("paco", {"paco": {"n_ants": 3, "n_generations": 4, "inner": {"n_particles": 4, "n_generations": 2}}}),
+])
+def test_interim_fronts_are_never_better_than_the_final_one(algo, opt):
+    """A small repository drops points by crowding: the final front is merged with every
+    front handed out, so it weakly dominates each of them."""
+    man = leo_manifest(4)
+    legs = {"a_d": [1.1, 1.3], "i_d": [66.0, 66.0], "tof1": [0.45, 0.6], "tof2": [0.45, 0.6]}
+    cons = Constraints(optimiser={"algorithm": algo, "leg_variables": legs, **opt})
+    seen = []
+    plans, info = plan(man, cons, seed=3, on_front=lambda ps, p: seen.append((ps, p.stage)),
+                       front_period_s=0.0)
+    assert seen and plans
+    final = [(p.propellant, p.duration) for p in plans]
+    for interim, _stage in seen:
+        assert interim and all(_weakly_dominated_by((p.propellant, p.duration), final) for p in interim)
+    if algo == "hybrid":  # partial routes are no front: only the last level hands any out
+        assert {stage for _, stage in seen} == {"level 2/2"}
+    assert_consistent(plans, man)
+    assert sorted(final) == final and len(set(final)) == len(final)
+
+
+def test_interim_fronts_are_rate_limited_and_do_not_count_as_leg_calls():
+    man = leo_manifest(4)
+    cons = Constraints(optimiser={"algorithm": "mopso", "leg_variables": FIXED,
+                                  "mopso": {"n_particles": 6, "n_generations": 20}})
+    _, quiet = plan(man, cons, seed=1)
+    seen = []
+    _, info = plan(man, cons, seed=1, on_front=lambda ps, p: seen.append(p.generation),
+                   front_period_s=3600.0)
+    assert seen == [0] and info.counters == quiet.counters

@@ -80,6 +80,11 @@ class Progress:
     reference point, NaN while no reference exists or where the front is of
     partial routes (branch-and-bound levels before the last). ``stage`` names
     the phase (e.g. ``"mopso"``, ``"level 1/2"``, ``"paco"``).
+
+    ``front`` (None while the optimiser holds no complete route, e.g. branch-and-bound levels
+    before the last): a function of no argument returning a copy of the current front,
+    ``(X, F)`` for :func:`mopso` over its variables, ``(orders, leg_vars, F)`` for the route
+    optimisers; meant to be called during the callback (later it returns the front of then).
     """
 
     generation: int
@@ -89,6 +94,7 @@ class Progress:
     n_failed: int = 0
     stage: str = ""
     info: dict = field(default_factory=dict)
+    front: Optional[Callable[[], tuple]] = field(default=None, compare=False, repr=False)
 
 
 #: Called after each generation; returning ``False`` cancels the run.

@@ -175,7 +175,8 @@ def branch_and_bound(problem: RouteProblem, settings: BranchAndBoundSettings = B
                 ref = default_ref_point(np.vstack(gen_F))
             hv = front_hypervolume(front, ref) if last else float("nan")
             prog = Progress(generation, n_eval, int(front.shape[0]), hv, n_failed,
-                            f"level {j + 1}/{n_iter}", {"level": j + 1, "branches": len(jobs)})
+                            f"level {j + 1}/{n_iter}", {"level": j + 1, "branches": len(jobs)},
+                            front=(lambda jobs=jobs: _last_level_front(jobs, n, k)) if last else None)
             history.append(prog)
             generation += 1
             if callback is not None and callback(prog) is False:
@@ -189,6 +190,24 @@ def branch_and_bound(problem: RouteProblem, settings: BranchAndBoundSettings = B
                            partial=children)
         branches = children
     return _result(problem, branches, history, n_eval, n_failed, cancelled, ref, levels, k)
+
+
+def _last_level_front(jobs, n: int, k: int):
+    """(orders (m, n), leg_vars (m, n k), F (m, 2)): the non-dominated complete routes of the
+    last level's repositories so far (each job's block completes its parent's route)."""
+    orders, legs, F = [np.zeros((0, n), np.int64)], [np.zeros((0, n * k))], [np.zeros((0, 2))]
+    for job in jobs:
+        rep = job.swarm.repository
+        if len(rep) == 0:
+            continue
+        o, lv = job.enc.decode(rep.X)
+        parent = job.parent
+        orders.append(np.hstack([np.broadcast_to(np.array(parent.order, np.int64), (o.shape[0], len(parent.order))), o]))
+        legs.append(np.hstack([np.broadcast_to(parent.leg_vars, (o.shape[0], parent.leg_vars.size)), lv]))
+        F.append(rep.F)
+    orders, legs, F = np.vstack(orders), np.vstack(legs), np.vstack(F)
+    keep = non_dominated(F) if F.shape[0] else np.zeros(0, np.int64)
+    return orders[keep], legs[keep], F[keep]
 
 
 def _bound_level(jobs, settings: BranchAndBoundSettings, last: bool, k: int) -> list:

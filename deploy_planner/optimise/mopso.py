@@ -220,7 +220,7 @@ def mopso(evaluate: Evaluate, variables: Variables, settings: MopsoSettings = Mo
             ref = default_ref_point(F)
         rep = swarm.repository
         prog = Progress(swarm.generation - 1, n_eval, len(rep), front_hypervolume(rep.F, ref),
-                        n_failed, "mopso")
+                        n_failed, "mopso", front=lambda rep=rep: (rep.X.copy(), rep.F.copy()))
         history.append(prog)
         if callback is not None and callback(prog) is False:
             cancelled = True

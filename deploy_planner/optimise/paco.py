@@ -267,7 +267,8 @@ def paco(problem: RouteProblem, settings: PacoSettings = PacoSettings(), seed=0,
         pher.rebuild([m.tour for m in sorted(elite, key=lambda m: m.age)])
         ef = np.array([m.F for m in elite]).reshape(-1, 2)
         prog = Progress(g, n_eval, len(elite), front_hypervolume(ef, ref), n_failed, "paco",
-                        {"distinct_tours": len({tuple(t) for t in tours})})
+                        {"distinct_tours": len({tuple(t) for t in tours})},
+                        front=lambda a=(archive_O, archive_L, archive_F): (a[0].astype(np.int64), a[1].copy(), a[2].copy()))
         history.append(prog)
         if cancelled or (callback is not None and callback(prog) is False):
             cancelled = True
