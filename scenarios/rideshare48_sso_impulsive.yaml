@@ -22,7 +22,7 @@
 # tof1, tof2: fractions of the larger period; the Hohmann times for a_d within its bounds are 0.4892-0.4991
 # (0.5 ((a_1 + a_d) / 2 a_1)^1.5); a 180-deg Lambert arc away from them costs much more (0.495 instead of 0.490
 # at a_d 1.06: 135 instead of 96 m/s), hence the narrow bounds.
-# Phasing: tangent ellipse, f_bound 0.998 (waiting orbit within 0.2 % of a: ~15 m/s a manoeuvre, ~0.06 d per
+# Phasing: tangent ellipse, f_bound 0.998 (waiting orbit within 0.2 % of a: 15.1 m/s a manoeuvre, 0.062 d per
 # degree of phase). Mission at most 730 d. Optimiser: hybrid r = 6 (8 levels), ~50 s on the 2-core machine.
 manifest:
   schema: manifest@1

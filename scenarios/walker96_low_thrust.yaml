@@ -11,8 +11,8 @@
 # Hand routes (planes 1..8 in RAAN order, slots in order, one a_d for every drift): a_d 1.25 DU 162.1 kg / 464.5 d,
 # a_d 1.4 DU 265.4 kg / 289.9 d (docs/scaling.md); 300 kg and at most 730 d leave room between them.
 # Phasing: seed 000 §4.3 impulsive approximation with gravity loss (circular_hohmann), f_bound 0.995
-# (a_2 > 0.995 a_1, ~11 revolutions for 30 deg): with the seed's 0.97 the 88 phasings alone would take
-# ~9 kg each. Drift variables as seed000_5_2_2_walker8x5 (Table 5.7): a_d [1.0314, 1.5] DU, i_d 53 deg.
+# (a_2 > 0.995 a_1: 12 revolutions, 0.94 d and ~1.4 kg for 30 deg; with the seed's 0.97: 2 revolutions and
+# ~8.4 kg, for each of the 88 phasings). Drift variables as seed000_5_2_2_walker8x5 (Table 5.7): a_d [1.0314, 1.5] DU, i_d 53 deg.
 # Optimiser: hybrid r = 6 (16 levels), 8 branches a level, ~50 s on the 2-core machine.
 manifest:
   schema: manifest@1

@@ -125,7 +125,6 @@ def test_sso_hand_routes_bracket_the_load():
     ok = _hand_route(model, 1.0705, True)
     assert ok.feasible, ok.violations
     assert ok.propellant == pytest.approx(597.4, abs=0.1) and ok.duration == pytest.approx(597.1, abs=0.1)
-    assert [len(r.leg.kind) for r in ok.releases]  # every release has its leg
     kinds = [r.leg.kind for r in ok.releases]
     assert kinds.count("j2_drift") == 11 and kinds.count("phasing") == 10
     short = _hand_route(model, 1.0627, True)
