@@ -45,8 +45,11 @@ def reader_matched(sess: Session, sub, topic: T.Topic, writers_of: Iterable[str]
 
 def ask(sess: Session, request: T.Topic, text: str, answers: List[Tuple[object, T.Topic]],
         deadline: float, settle_s: float = 0.3) -> Optional[str]:
-    """Publish ``text`` on ``request`` once its answer path is complete (module docstring);
-    None when it was acknowledged, else what went wrong, for the console's message."""
+    """Publish ``text`` on ``request`` once its answer path is complete and the recorder, if one
+    is expected, matched this console's writer (module docstring); None when it was
+    acknowledged, else what went wrong, for the console's message. The time spent waiting for
+    the recorder is not counted against ``deadline`` (``sess.recorder_wait_s``: add it to any
+    later deadline too)."""
     pub = sess.publisher(request)
     topics = [topic for _, topic in answers]
 
@@ -66,6 +69,9 @@ def ask(sess: Session, request: T.Topic, text: str, answers: List[Tuple[object, 
         return (f"{request.name}: {sess.unacknowledged(request)}; answer topics not matched with "
                 f"{nodes}: {missing}")
     nodes = answerers(sess, request, topics)
+    before = sess.recorder_wait_s
+    sess.wait_recorder([request])  # not counted against the deadline (Session.recorder_wait_s)
+    deadline += sess.recorder_wait_s - before
     if not sess.publish(request, text, ack_timeout_s=max(1.0, left())):
         return f"{request.name} was not acknowledged by {nodes} ({sess.unacknowledged(request)})"
     return None

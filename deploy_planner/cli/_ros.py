@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import sys
 import time
 from typing import Callable, Dict, Iterator, List, Optional
 
@@ -33,11 +34,55 @@ class Session:
         self._pubs: Dict[str, object] = {}
         self.unreadable: Dict[str, int] = {}
         self._settled = set()  # volatile topics whose readers publish() has let settle
+        self._created: Dict[str, float] = {}  # topic name -> monotonic creation time of its writer
+        self._gate = None  # _wait_recorder.RecorderGate, from the first writer on
+        self._waited: Dict[str, Optional[bool]] = {}  # topic name -> outcome of its recorder wait
+        self.recorder_wait_s = 0.0  # time spent in wait_recorder: the verbs' deadlines do not count it
 
     def publisher(self, topic: T.Topic):
         if topic.name not in self._pubs:
+            if self._gate is None and topic.name in T.TOPICS:
+                from ._wait_recorder import RecorderGate
+
+                self._gate = RecorderGate(self.node, self.say)
             self._pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.writer_qos))
+            self._created[topic.name] = time.monotonic()
         return self._pubs[topic.name]
+
+    def say(self, text: str) -> None:
+        """One line on stderr, prefixed with the verb (``deploy_ops_select`` -> ``deploy-ops select``)."""
+        name = self.node.get_name()
+        verb = "deploy-ops " + name[len("deploy_ops_"):] if name.startswith("deploy_ops_") else name
+        print(f"{verb}: {text}", file=sys.stderr, flush=True)
+
+    def wait_recorder(self, topics: List[T.Topic], limit_s: Optional[float] = None) -> Optional[bool]:
+        """Before the first publish on recorded ``topics``: wait until the recorder that the
+        supervisor or the graph says is there has matched this session's writers of them
+        (deploy_planner.cli._wait_recorder; bounded by ``limit_s``, default
+        ``$DEPLOY_OPS_WAIT_RECORDER_S`` or 30 s, 0: no wait). None: no recorder expected."""
+        topics = [t for t in topics if t.name in T.TOPICS]
+        pubs = [(t, self.publisher(t)) for t in topics]
+        if not pubs:
+            return None
+        since = max(self._created[t.name] for t in topics)
+        start = time.monotonic()
+        try:
+            got = self._gate.wait(pubs, since, lambda s: self.executor.spin_once(timeout_sec=s), limit_s)
+        finally:
+            self.recorder_wait_s += time.monotonic() - start
+        for t in topics:
+            self._waited[t.name] = got
+        return got
+
+    def _recorder_due(self, topic: T.Topic) -> bool:
+        """Whether :meth:`publish` must wait for the recorder first: never waited on ``topic``,
+        or the recorder matched it and has changed since (restarted: a new process)."""
+        if topic.name not in T.TOPICS:
+            return False
+        if topic.name not in self._waited:
+            return True
+        return bool(self._waited[topic.name]) and not self._gate.ready(topic, self._pubs[topic.name],
+                                                                      self._created[topic.name])
 
     def subscribe(self, topic: T.Topic, callback: Callable[[str], None], depth: int = 1000):
         """``callback(text)`` for each document on ``topic`` that :func:`readable` accepts
@@ -138,8 +183,13 @@ class Session:
         :data:`VOLATILE_SETTLE_S`: a volatile message never reaches a reader that matches after
         it was sent, and participants are discovered one by one (the recorder missed 2 of 12
         ``deploy-ops select`` runs under two CPU hogs; a second node's select reader matched
-        up to 0.96 s after the first in 10 console starts)."""
+        up to 0.96 s after the first in 10 console starts).
+
+        Before that, it waits for the recorder (:meth:`wait_recorder`) unless done already
+        for ``topic``."""
         pub = self.publisher(topic)
+        if self._recorder_due(topic):
+            self.wait_recorder([topic])
         if not topic.latched and topic.name not in self._settled:
             self._settled.add(topic.name)
             count = {"n": pub.get_subscription_count()}

@@ -9,6 +9,9 @@ once while it waits for evaluators) and ends ``aborted``. The command waits for 
 ``aborted`` status of every run concerned, prints them and exits 0; it exits 1 with the
 planner's reason when there is no such run (rejected on /deploy/errors), when a run finished
 before the cancel took effect, or when no answer came within the timeout.
+
+Like ``select``, it first waits for a recorder that the supervisor or the graph shows to
+match its writer (up to 30 s, ``$DEPLOY_OPS_WAIT_RECORDER_S``, not counted in ``--timeout``).
 """
 import json
 import sys
@@ -84,7 +87,7 @@ def main(args) -> int:
             return 1
         statuses.clear()  # what came before the request is no answer to it
         s.spin_until(lambda: ans.take(statuses, errors) or ans.done(quiet_s=0.5),
-                     max(0.0, deadline - time.monotonic()))
+                     max(0.0, deadline + s.recorder_wait_s - time.monotonic()))
         ans.take(statuses, errors)
     if ans.error is not None:
         print(f"deploy-ops cancel: rejected by {ans.error.get('node') or 'the planner'}: "

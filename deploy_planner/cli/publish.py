@@ -15,6 +15,12 @@ status (``queued``) of a run id that starts with the manifest's id and the diges
 the texts published (``nodes._common.make_run_id``), and prints the run id, which
 ``deploy-ops watch --run RUN_ID`` follows and ``deploy-ops cancel RUN_ID`` aborts.
 Exit 1 if the planner rejects the manifest or announces no run.
+
+Before publishing, when the node set has a recorder (``deploy-ops up`` reports one, or the
+graph shows it), the command waits up to 30 s (``$DEPLOY_OPS_WAIT_RECORDER_S``; 0: not at all)
+until the recorder has matched its writers, saying on stderr what it waits for: documents
+published while the recorder is being restarted would be in no bag
+(deploy_planner.cli._wait_recorder).
 """
 import json
 import sys
@@ -96,6 +102,7 @@ def main(args) -> int:
             print(f"deploy-ops publish: no planner status writer matched this console within "
                   f"{args.wait:g} s", file=sys.stderr)
             return 1
+        s.wait_recorder([T.MANIFEST] + ([T.CONSTRAINTS] if constraints is not None else []))
         before = {json.loads(t)["run_id"] for t in statuses}
         if constraints is not None:
             s.publish(T.CONSTRAINTS, constraints)

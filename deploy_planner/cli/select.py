@@ -9,6 +9,12 @@ scheduler's acknowledgement, and then waits for the answer bearing that request 
 timeline (exit 0, one summary line) or the scheduler's rejection (exit 1, its reason, e.g.
 an index past the front or an unknown run). A selection that does not reach the scheduler,
 or gets no answer within the timeout, fails with exit 1 and says so.
+
+When the node set has a recorder (``deploy-ops up`` reports one, or the graph shows it), the
+command first waits, up to 30 s (``$DEPLOY_OPS_WAIT_RECORDER_S``; 0: not at all) and not
+counted in ``--timeout``, until the recorder has matched its writer, saying on stderr what
+it waits for: a selection published while the recorder is being restarted would be in no
+bag (deploy_planner.cli._wait_recorder).
 """
 import json
 import sys
@@ -67,7 +73,7 @@ def main(args) -> int:
         if problem is not None:
             print(f"deploy-ops select: the selection did not reach the scheduler: {problem}", file=sys.stderr)
             return 1
-        got = wait_for(s, lambda: answer(rid, timelines, errors), deadline)
+        got = wait_for(s, lambda: answer(rid, timelines, errors), deadline + s.recorder_wait_s)
     if got is None:
         print(f"deploy-ops select: the scheduler acknowledged selection {rid} but sent no timeline "
               f"or rejection within {args.timeout:g} s", file=sys.stderr)

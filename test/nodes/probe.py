@@ -59,6 +59,20 @@ class Probe:
             return set(node_names) <= names
         self.spin_until(ok, timeout_s, f"{node_names} writing {topic.name}")
 
+    def wait_recorder(self, topic, since, spin_once=None, limit_s=None):
+        """Wait as a console does before it publishes on ``topic`` (deploy_planner.cli.
+        _wait_recorder): until the recorder that the supervisor or the graph shows matched the
+        probe's writer, by a recorder report received after ``since`` (monotonic s). None: no
+        recorder expected; True: matched; False: not within the limit. ``spin_once(s)`` spins
+        the probe (default: its executor)."""
+        from deploy_planner.cli._wait_recorder import RecorderGate
+
+        if getattr(self, "gate", None) is None:
+            self.gate_said = []
+            self.gate = RecorderGate(self.node, self.gate_said.append)
+        spin_once = spin_once or (lambda s: self.executor.spin_once(timeout_sec=s))
+        return self.gate.wait([(topic, self.publisher(topic))], since, spin_once, limit_s)
+
     def publish(self, topic, text, ack_s=10.0, ack=True):
         pub = self.publisher(topic)
         msg = String()

@@ -28,6 +28,9 @@ KILLABLE = ("evaluator_1", "evaluator_2", "scheduler", "recorder")
 #: After the recorder is back in the graph its subscriptions still have to match the writers [s].
 MATCH_MARGIN_S = 1.5
 FLUSH_PERIOD_S = 0.2
+#: The topics consoles publish on (deploy-ops publish, select, cancel): the probe waits for the
+#: recorder before it publishes on them, as those verbs do.
+CONSOLE_TOPICS = (T.MANIFEST.name, T.CONSTRAINTS.name, T.SELECT.name, T.CANCEL.name)
 
 
 def hostile_documents(rng: random.Random, n: int) -> List[tuple]:
@@ -62,6 +65,7 @@ class Figures:
     bags: Dict[str, int] = field(default_factory=dict)
     lost: List[dict] = field(default_factory=list)
     outages: List[tuple] = field(default_factory=list)
+    recorder_waits: collections.Counter = field(default_factory=collections.Counter)
 
     def as_dict(self) -> dict:
         return {"duration_s": round(self.duration_s, 1), "sent": dict(self.sent),
@@ -69,7 +73,8 @@ class Figures:
                 "terminal": collections.Counter(",".join(v) or "none" for v in self.terminal.values()),
                 "selects": dict(self.selects), "cancels": dict(self.cancels), "kills": dict(self.kills),
                 "restarts": self.restarts, "timelines": self.timelines, "bags": self.bags,
-                "recorder_outages_s": self.outages, "lost": self.lost,
+                "recorder_outages_s": self.outages, "recorder_waits": dict(self.recorder_waits),
+                "lost": self.lost,
                 "per_topic": self.per_topic}
 
 
@@ -88,6 +93,7 @@ class Soak:
         self._pending_selects: Dict[str, float] = {}
         self._pending_cancels: Dict[str, str] = {}
         self._hostile = hostile_documents(self.rng, 400)
+        self._action_at = time.monotonic()  # start of the current action (one console session)
 
     # -- observation --------------------------------------------------------------------
     def spin(self, seconds: float) -> None:
@@ -123,9 +129,23 @@ class Soak:
     # -- actions ------------------------------------------------------------------------
     def publish(self, topic, text: str, ack_s: float = 10.0) -> bool:
         """Publish through the probe, counted; whether every reader acknowledged it (a dead
-        reader may hold the acknowledgement until its lease ends: not an error here)."""
+        reader may hold the acknowledgement until its lease ends: not an error here).
+
+        On a console topic the probe first waits for the recorder as a console does
+        (``Probe.wait_recorder``), each action being one console session: a recorder report
+        received after the action began must show the probe's writer matched."""
         from rclpy.duration import Duration
 
+        if topic.name in CONSOLE_TOPICS:
+            start = time.monotonic()
+            got = self.probe.wait_recorder(topic, self._action_at, spin_once=lambda s: self.spin(0.0))
+            waited = time.monotonic() - start
+            w = self.fig.recorder_waits
+            w[{None: "no recorder expected", True: "matched", False: "timed out"}[got]] += 1
+            w["wait_s_total"] = round(w["wait_s_total"] + waited, 2)
+            w["wait_s_max"] = max(w["wait_s_max"], round(waited, 2))
+            if waited > 3.0:
+                w["waits over 3 s"] += 1
         self.probe.publish(topic, text, ack=False)
         self.fig.sent[topic.name] += 1
         return self.probe.publisher(topic).wait_for_all_acked(Duration(seconds=ack_s))
@@ -195,6 +215,7 @@ class Soak:
         next_kill = t0 + self.rng.uniform(0.5, 1.5) * kill_every_s
         actions = (self.valid_manifest, self.valid_manifest, self.hostile_burst, self.select, self.cancel)
         while time.monotonic() - t0 < duration_s:
+            self._action_at = time.monotonic()
             self.rng.choice(actions)()
             if time.monotonic() >= next_kill:
                 self.kill()

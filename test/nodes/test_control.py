@@ -8,7 +8,9 @@ next manifest is planned), a queued one, or all, each ending in exactly one ``ab
 recorder records the cancels; a request that reaches no answering node fails and says so.
 """
 import json
+import os
 import re
+import signal
 import subprocess
 import sys
 from collections import Counter
@@ -243,3 +245,33 @@ def test_requests_that_reach_no_answering_node_fail_saying_so(nodes, probe):
     out = _ops(nodes.env, "cancel", "--all", "--timeout", "6")  # no planner
     assert out.returncode == 1, _describe(out)
     assert "the request did not reach the planner: no node both reads /deploy/cancel" in out.stderr
+
+
+@pytest.mark.timeout(90)
+def test_consoles_wait_for_a_restarting_recorder(up, probe, ros_env, tmp_path):
+    """A console that published once and exited while ``up`` restarted a SIGKILLed recorder
+    left its message in no bag (6 console messages of the 600 s soak). Now ``cancel`` and
+    ``select`` run right after the kill wait for the restarted recorder to match their writers,
+    say so, and their requests are in the new bag. With DEPLOY_OPS_WAIT_RECORDER_S=0 (the old
+    behaviour) both are missing."""
+    bag_dir = tmp_path / "bags"
+    u = up("--evaluators", "0", "--bag-dir", str(bag_dir), "--respawn-delay", "6",
+           "-p", "recorder:flush_period_s:=0.2")
+    probe.wait_readers(T.CANCEL, ["planner", "recorder"], 60)
+    probe.wait_readers(T.SELECT, ["scheduler", "recorder"], 60)
+    probe.wait_writers(T.ERRORS, ["planner", "scheduler"], 60)
+    os.kill(u.pid("recorder"), signal.SIGKILL)
+    consoles = [_ops_start(ros_env, "cancel", "no-such-run", "--timeout", "20"),
+                _ops_start(ros_env, "select", "0", "--run", "no-such-run", "--timeout", "20")]
+    outs = [p.communicate(timeout=60) for p in consoles]
+    u.wait_log(r"restarted recorder \(restart 1", 10)
+    cancel_err, select_err = outs[0][1], outs[1][1]
+    assert consoles[0].returncode == 1 and "no running or queued run 'no-such-run'" in cancel_err, outs[0]
+    assert consoles[1].returncode == 1 and "rejected by scheduler" in select_err, outs[1]
+    assert u.stop() == 0
+    from deploy_planner.recording import read_truncated
+    recorded = [(m.topic, json.loads(m.text)) for path in sorted(bag_dir.glob("*.mcap"))
+                for m in read_truncated(path) if m.topic in (T.CANCEL.name, T.SELECT.name)]
+    for topic, err in ((T.CANCEL.name, cancel_err), (T.SELECT.name, select_err)):
+        assert [d["run_id"] for t, d in recorded if t == topic] == ["no-such-run"], (topic, recorded, err)
+        assert "waiting up to 30 s for the recorder" in err and "the recorder matched" in err, err

@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from .soak import run_soak
+from .soak import CONSOLE_TOPICS, run_soak
 
 
 def _check(fig):
@@ -17,6 +17,10 @@ def _check(fig):
     # or published by a writer before the recorder matched it: a node restarted by the soak)
     silent = {t: v for t, v in fig.per_topic.items() if v["missing_otherwise"] > v["reported_by_recorder"]}
     assert not silent, f"messages missing from the bags, not in an outage and not reported: {silent}"
+    # the probe waits for the recorder as the console verbs do before it publishes on a console
+    # topic: none of those may be missing outside an outage (2 were, before the wait)
+    console = {t: v["missing_otherwise"] for t, v in fig.per_topic.items() if t in CONSOLE_TOPICS}
+    assert not any(console.values()), f"console messages missing outside recorder outages: {console}"
     assert fig.selects["unanswered"] <= fig.kills["scheduler"], fig.selects
     # a cancel that reaches the planner as its run ends is answered by the run's "finished"
     assert fig.cancels["unanswered"] == 0, fig.cancels
