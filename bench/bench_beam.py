@@ -15,6 +15,11 @@ Then best and mean over the seeds. Run::
         scenarios/seed000_4_4_1_leo6.yaml --seeds 0 1 2 [--width 16 --leg-samples 24 ...]
 
 A warm-up evaluation (numba cache load) is made before the timed runs.
+
+``bench/bench_beam.py synthetic`` instead runs the default settings (deterministic and
+stochastic, with and without the polish) on the brute-forced synthetic problems of
+``test/optimise/conftest.py`` (N = 5, 3 levels per leg; N = 6, 2 levels) for seeds 0-3
+and prints the hypervolume ratio to the brute-force front.
 """
 import argparse
 import dataclasses
@@ -59,6 +64,22 @@ def one_run(model: RouteModel, settings: BeamSettings, seed: int):
     return res, plans, S, wall
 
 
+def synthetic():
+    from test.optimise.conftest import Truth
+    from test.optimise.synthetic import SyntheticRoute
+    for n, pseed, levels in ((5, 1, 3), (6, 2, 2)):
+        truth = Truth(SyntheticRoute(n, seed=pseed, levels=levels))
+        for stochastic in (False, True):
+            for polish in (BeamSettings().polish_orders, 0):
+                s = dataclasses.replace(BeamSettings(), stochastic=stochastic, polish_orders=polish)
+                runs = [beam_search(truth.problem, s, seed=q, ref_point=truth.ref) for q in range(4)]
+                hv = [truth.ratio(r.F) for r in runs]
+                ev = [r.n_evaluations for r in runs]
+                print(f"synthetic N={n} ({truth.F.shape[0]} front points), stochastic={stochastic}, "
+                      f"polish_orders={polish}: {min(ev)}-{max(ev)} evaluations, HV ratio "
+                      f"{min(hv):.3f}-{max(hv):.3f} (mean {np.mean(hv):.3f})")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("scenario")
@@ -74,6 +95,8 @@ def main(argv=None):
     ap.add_argument("--polish-particles", type=int)
     ap.add_argument("--polish-generations", type=int)
     args = ap.parse_args(argv)
+    if args.scenario == "synthetic":
+        return synthetic()
     man, cons = load_scenario(args.scenario)
     model = RouteModel(man, cons)
     settings = settings_from(args)
