@@ -339,6 +339,8 @@ class Plan:
     feasible: bool = True
     violations: list = field(default_factory=list)
     disposal: Optional[Leg] = None
+    #: which optimiser of the run found this point ("mopso", "beam", ...; "" when not known)
+    found_by: str = ""
 
 
 @dataclass

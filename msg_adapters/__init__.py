@@ -2,7 +2,7 @@
 
 Every document carries ``"schema": "<name>@<version>"``; the documents are
 manifest@1, constraints@1, eval_request@2 (eval_request@1 is still read),
-eval_result@1, plan@1, select@2, timeline@2, status@2, error@2 (their version 1 is still
+eval_result@1, plan@2, select@2, timeline@2, status@2, error@2 (their version 1 is still
 read) and cancel@1 (docs/wire_formats.md). Decoding validates and raises one :class:`DecodeError` whose
 ``path`` is the JSON path of the offending field. :mod:`msg_adapters.topics` holds the
 topic table and QoS.

@@ -58,7 +58,7 @@ DOCUMENTS: Dict[str, DocumentType] = {d.name: d for d in (
     DocumentType("eval_request", 2, EvalRequest, _evaluation.encode_request, _evaluation.build_request,
                  older={1: _evaluation.build_request_v1}),
     DocumentType("eval_result", 1, EvalResult, _evaluation.encode_result, _evaluation.build_result),
-    DocumentType("plan", 1, PlanSet, _plan.encode, _plan.build),
+    DocumentType("plan", 2, PlanSet, _plan.encode, _plan.build, older={1: _plan.build}),
     DocumentType("select", 2, Selection, _selection.encode, _selection.build,
                  older={1: _selection.build}),
     DocumentType("timeline", 2, TimelineMessage, _timeline.encode, _timeline.build,

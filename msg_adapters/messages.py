@@ -58,13 +58,15 @@ class EvalResult:
 
 @dataclass
 class PlanSet:
-    """The Pareto front of one planning run (plan@1): plans for ``manifest_id``,
-    around central body ``body`` (for the arrival-orbit checks)."""
+    """The Pareto front of one planning run (plan@2): plans for ``manifest_id``,
+    around central body ``body`` (for the arrival-orbit checks); ``final`` False for an
+    interim front published while the run goes on (/deploy/plan/interim)."""
 
     run_id: str
     manifest_id: str
     plans: list
     body: str = "earth"
+    final: bool = True
 
 
 @dataclass(frozen=True)

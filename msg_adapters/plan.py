@@ -1,4 +1,8 @@
-"""plan@1 <-> :class:`~msg_adapters.messages.PlanSet` of :class:`deploy_planner.model.Plan`.
+"""plan@2 <-> :class:`~msg_adapters.messages.PlanSet` of :class:`deploy_planner.model.Plan`.
+
+plan@2 adds ``final`` (false: an interim front of a run still going on, on
+/deploy/plan/interim) and, per plan, the optional ``found_by`` (the optimiser that found
+it). plan@1 is still read (``final`` true, ``found_by`` empty).
 
 This is also the layout of the ``plan.json`` that ``deploy-ops plan`` writes.
 Checks beyond the schema, per plan: ``order`` has no repeated id and equals
@@ -18,7 +22,7 @@ from .errors import DecodeError
 from .messages import PlanSet
 
 NAME = "plan"
-VERSION = 1
+VERSION = 2
 
 
 def encode_plan(p: Plan) -> Dict[str, Any]:
@@ -32,12 +36,13 @@ def encode_plan(p: Plan) -> Dict[str, Any]:
         "feasible": bool(p.feasible),
         "violations": [str(v) for v in p.violations],
         "disposal": None if p.disposal is None else encode_leg(p.disposal),
+        **({"found_by": p.found_by} if p.found_by else {}),
     }
 
 
 def encode(ps: PlanSet) -> Dict[str, Any]:
     return {"schema": f"{NAME}@{VERSION}", "run_id": ps.run_id, "manifest_id": ps.manifest_id,
-            "body": ps.body, "plans": [encode_plan(p) for p in ps.plans]}
+            "body": ps.body, "final": bool(ps.final), "plans": [encode_plan(p) for p in ps.plans]}
 
 
 def _build_plan(path: str, d: Dict[str, Any], body) -> Plan:
@@ -75,11 +80,13 @@ def _build_plan(path: str, d: Dict[str, Any], body) -> Plan:
     disposal = d.get("disposal")
     return Plan(order=list(order), releases=releases, propellant=d["propellant"],
                 duration=d["duration"], feasible=d["feasible"], violations=violations,
-                disposal=None if disposal is None else decode_leg(f"{path}.disposal", disposal))
+                disposal=None if disposal is None else decode_leg(f"{path}.disposal", disposal),
+                found_by=d.get("found_by", ""))
 
 
 def build(d: Dict[str, Any]) -> PlanSet:
     body_name = d.get("body", "earth")
     body = body_by_name(body_name)
     plans = [_build_plan(f"$.plans[{k}]", pd, body) for k, pd in enumerate(d["plans"])]
-    return PlanSet(run_id=d["run_id"], manifest_id=d["manifest_id"], plans=plans, body=body_name)
+    return PlanSet(run_id=d["run_id"], manifest_id=d["manifest_id"], plans=plans, body=body_name,
+                   final=d.get("final", True))

@@ -144,7 +144,7 @@ RELEASE = _obj({
     "satellite_id": ID, "leg": LEG, "epoch": EPOCH, "arrival": ORBIT, "mass_after": POSITIVE,
 }, required=("satellite_id", "leg", "epoch", "arrival", "mass_after"))
 
-PLAN_ITEM = _obj({
+_PLAN_ITEM_FIELDS = {
     "order": {"type": "array", "minItems": 1, "maxItems": 1000, "items": ID},
     "releases": {"type": "array", "maxItems": 1000, "items": RELEASE},
     "propellant": NON_NEGATIVE,
@@ -152,15 +152,25 @@ PLAN_ITEM = _obj({
     "feasible": {"type": "boolean"},
     "violations": {"type": "array", "maxItems": 1000, "items": {"type": "string", "maxLength": 512}},
     "disposal": _nullable(LEG),
-}, required=("order", "releases", "propellant", "duration", "feasible"))
+}
+_PLAN_ITEM_REQUIRED = ("order", "releases", "propellant", "duration", "feasible")
+PLAN_ITEM_1 = _obj(_PLAN_ITEM_FIELDS, required=_PLAN_ITEM_REQUIRED)
+#: plan@2's plan: plan@1's and the optimiser that found it.
+PLAN_ITEM = _obj({**_PLAN_ITEM_FIELDS, "found_by": {"type": "string", "maxLength": 64}},
+                 required=_PLAN_ITEM_REQUIRED)
 
-PLAN = _obj({
+_PLAN_FIELDS = {
     **_HEADER,
     "run_id": ID,
     "manifest_id": ID,
     "body": {"enum": sorted(BODIES)},
-    "plans": {"type": "array", "maxItems": 10000, "items": PLAN_ITEM},
-}, required=("schema", "run_id", "manifest_id", "plans"))
+}
+PLAN_1 = _obj({**_PLAN_FIELDS, "plans": {"type": "array", "maxItems": 10000, "items": PLAN_ITEM_1}},
+              required=("schema", "run_id", "manifest_id", "plans"))
+#: plan@2: plan@1 with ``final`` (required) and the plans' ``found_by``.
+PLAN = _obj({**_PLAN_FIELDS, "final": {"type": "boolean"},
+             "plans": {"type": "array", "maxItems": 10000, "items": PLAN_ITEM}},
+            required=("schema", "run_id", "manifest_id", "final", "plans"))
 
 SELECTION_POLICIES = ("min_propellant", "min_duration", "knee")
 
@@ -250,7 +260,7 @@ SCHEMAS: Dict[str, Dict[str, Any]] = {
     "manifest": MANIFEST, "constraints": CONSTRAINTS, "eval_request": EVAL_REQUEST,
     "eval_result": EVAL_RESULT, "plan": PLAN, "select": SELECT, "timeline": TIMELINE,
     "status": STATUS, "error": ERROR, "cancel": CANCEL, "eval_problem": EVAL_PROBLEM, "eval_request@1": EVAL_REQUEST_1,
-    "select@1": SELECT_1, "timeline@1": TIMELINE_1, "status@1": STATUS_1, "error@1": ERROR_1,
+    "plan@1": PLAN_1, "select@1": SELECT_1, "timeline@1": TIMELINE_1, "status@1": STATUS_1, "error@1": ERROR_1,
 }
 
 

@@ -84,6 +84,8 @@ EVAL_REQUEST = Topic("/deploy/eval/request", "eval_request", RELIABLE_DEEP, "pla
 EVAL_RESULT = Topic("/deploy/eval/result", "eval_result", RELIABLE_DEEP, "evaluators -> planner",
                     RECORDER_CATCH_UP)
 PLAN = Topic("/deploy/plan", "plan", LATCHED, "planner -> scheduler, consoles")
+#: The improving front of the running run (plan@2, final false), at a bounded rate.
+PLAN_INTERIM = Topic("/deploy/plan/interim", "plan", LATCHED, "planner -> scheduler, consoles")
 SELECT = Topic("/deploy/select", "select", RELIABLE, "console -> scheduler")
 TIMELINE = Topic("/deploy/timeline", "timeline", LATCHED, "scheduler -> consoles")
 STATUS = Topic("/deploy/status", "status", RELIABLE, "all nodes", RECORDER_CATCH_UP)
@@ -97,7 +99,7 @@ EVAL_PROBLEM = Topic("/deploy/eval/problem", "eval_problem", LATCHED, "planner -
 #: topic name -> Topic, in DESIGN.md order (then the topics added since).
 TOPICS: Dict[str, Topic] = {t.name: t for t in (
     MANIFEST, CONSTRAINTS, EVAL_REQUEST, EVAL_RESULT, PLAN, SELECT, TIMELINE, STATUS, ERRORS, CANCEL,
-    EVAL_PROBLEM)}
+    EVAL_PROBLEM, PLAN_INTERIM)}
 
 
 def topic_for_schema(schema_name: str) -> Topic:

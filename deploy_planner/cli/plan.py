@@ -5,7 +5,7 @@
 ``manifest`` and a ``constraints`` document, see :mod:`deploy_planner.planning`),
 runs the optimiser its constraints name, and writes
 
-* ``DIR/plan.json``: the front as a plan@1 document (docs/plan_json.md),
+* ``DIR/plan.json``: the front as a plan@2 document (docs/plan_json.md),
 * ``DIR/front.png``: propellant against duration, feasible and infeasible plans, with the
   cheapest, fastest and knee plans and the scheduled one (the knee) marked,
 * ``DIR/timeline.png``: the dated events of the scheduled plan, then of the cheapest and the

@@ -29,7 +29,7 @@ def add_arguments(parser):
     parser.add_argument("--from-release", type=int, default=None, metavar="K",
                         help="replan after release K (1-based) of the scheduled plan")
     parser.add_argument("--seed", type=int, default=None, help="seed (default: the recorded run's)")
-    parser.add_argument("--out", default=None, help="write the new front (plan@1 JSON) here")
+    parser.add_argument("--out", default=None, help="write the new front (plan@2 JSON) here")
     parser.add_argument("--check", action="store_true",
                         help="exit 1 unless the new front equals the recorded one")
 

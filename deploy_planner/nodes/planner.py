@@ -8,7 +8,12 @@ batches go through :class:`~deploy_planner.nodes.remote.RemoteProblem` to the
 evaluator nodes (/deploy/eval/request, /deploy/eval/result; results are read by
 a thread of their own, outside the executor: :mod:`.direct`), or are evaluated
 in-process when none answers. Progress goes to /deploy/status, the front to
-/deploy/plan (latched), a summary to /diagnostics.
+/deploy/plan (latched), a summary to /diagnostics. While a run goes on, its improving
+front goes to /deploy/plan/interim (plan@2, ``final`` false; at most once per
+``interim_period_s``), so that an operator can look, select early or cancel; the final
+front weakly dominates every interim one (planning.plan merges them).
+An optimiser's budget (``optimiser.budget``: wall seconds, evaluations) ends a run
+``finished`` with the front found so far; the ETA then counts down the wall budget.
 
 Queue policy (parameter ``on_new_manifest``): ``queue`` plans every manifest in
 arrival order; ``cancel_running`` aborts the running run and drops queued jobs
@@ -42,7 +47,7 @@ import msg_adapters
 from msg_adapters import topics as T
 
 from ..model import Constraints, ModelError
-from ..planning import optimiser_settings, plan
+from ..planning import optimiser_settings, plan, run_budget
 from . import remote
 from .direct import DirectReader
 from ._common import (INPUT_DEPTH, declare, make_run_id, publish_diagnostics, publish_error, qos, run, string,
@@ -104,10 +109,14 @@ class PlannerNode(Node):
                                 "(its constraints are those received before it)")
         self.status_period_s = declare(self, "status_period_s", 0.1,
                                        "shortest interval between two running status messages")
+        self.interim_period_s = declare(self, "interim_period_s", 2.0,
+                                        "shortest interval between two interim fronts on "
+                                        "/deploy/plan/interim [s]; 0: publish none")
         self.warm = declare(self, "warm_up", True, "load the route kernels at start, before the first run")
         self.warm_up_s = 0.0
 
         self.pub_plan = self.create_publisher(String, T.PLAN.name, writer_qos(T.PLAN))
+        self.pub_interim = self.create_publisher(String, T.PLAN_INTERIM.name, writer_qos(T.PLAN_INTERIM))
         # deep writer history: the executor's queued statuses of a burst must not push out an
         # unacknowledged terminal status of the worker (keep-last drops the oldest)
         self.pub_status = self.create_publisher(String, T.STATUS.name, writer_qos(T.STATUS))
@@ -342,6 +351,7 @@ class PlannerNode(Node):
                 time.sleep(0.05)
         seed = job.seed
         budget = _budget(job.constraints)
+        wall_s = run_budget(job.constraints.optimiser).wall_s
         t0 = time.monotonic()
         state = {"last": 0.0, "n": 0, "p": None}
 
@@ -354,14 +364,25 @@ class PlannerNode(Node):
                 eta = None
                 if budget:
                     eta = max(0.0, (now - t0) / state["n"] * (budget - state["n"]))
+                if wall_s is not None:
+                    left = max(0.0, wall_s - (now - t0))
+                    eta = left if eta is None else min(eta, left)
                 self._status(job.run_id, "running", p.generation, p.n_evaluations, p.front_size,
                              p.hypervolume, eta)
             return not (job.cancel.is_set() or self._stop.is_set())
 
+        def interim(plans, _progress):
+            if not (job.cancel.is_set() or self._stop.is_set()):
+                self.pub_interim.publish(string(msg_adapters.encode(msg_adapters.PlanSet(
+                    run_id=job.run_id, manifest_id=job.manifest.id, plans=plans,
+                    body=job.manifest.body, final=False))))
+
         self._status(job.run_id, "running", 0, 0, 0, None, None)
         try:
             plans, info = plan(job.manifest, job.constraints, seed=seed, progress=progress,
-                               wrap_problem=self._wrap if self.remote_evaluation else None)
+                               wrap_problem=self._wrap if self.remote_evaluation else None,
+                               on_front=interim if self.interim_period_s > 0 else None,
+                               front_period_s=self.interim_period_s)
         except remote.DispatchCancelled:
             p = state["p"]
             self._status(job.run_id, "aborted", 0 if p is None else p.generation,

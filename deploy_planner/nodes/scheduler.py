@@ -6,6 +6,11 @@ On every /deploy/plan it schedules the plan chosen by the ``policy`` parameter
 front of run ``run_id``, ``*`` meaning the latest run) re-schedules. The timeline
 is :func:`deploy_planner.schedule.timeline` of the chosen plan.
 
+An interim front (/deploy/plan/interim, plan@2 with ``final`` false) is kept so that a
+select can pick from it while the run goes on; it is not scheduled by itself. When a plan
+of an interim front was selected, the run's final front is kept for later selects but not
+scheduled by policy (the operator's choice stands until they select again).
+
 Each selection gets exactly one answer carrying its ``request_id``: the timeline@2
 it produced, or one error@2 on /deploy/errors (no plan yet, unknown run, index past
 the front, invalid document; the request id is read from the raw text when the
@@ -65,9 +70,12 @@ class SchedulerNode(Node):
         self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
         self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
         self.create_subscription(String, T.PLAN.name, self._on_plan, qos(T.PLAN, INPUT_DEPTH))
+        self.create_subscription(String, T.PLAN_INTERIM.name, self._on_interim,
+                                 qos(T.PLAN_INTERIM, INPUT_DEPTH))
         self.create_subscription(String, T.SELECT.name, self._on_select, qos(T.SELECT, INPUT_DEPTH))
         self._manifests = {}
         self._plans: Optional[msg_adapters.PlanSet] = None
+        self._selected_early: Optional[str] = None  # run id whose interim front was selected from
 
     def _on_manifest(self, msg: String) -> None:
         try:
@@ -84,13 +92,30 @@ class SchedulerNode(Node):
         except msg_adapters.DecodeError as exc:
             publish_error(self, self.pub_errors, exc, T.PLAN.name, msg.data)
             return
-        self._plans = ps
+        early = self._selected_early == ps.run_id
+        self._plans, self._selected_early = ps, None
+        if early:  # the operator chose from an interim front: the final one is kept for selects
+            self.get_logger().info(f"run {ps.run_id}: final front of {len(ps.plans)} plans received; "
+                                   "not scheduled (a plan of an interim front was selected)")
+            return
         if ps.plans:
             try:
                 self._schedule(choose(ps.plans, self.policy))
             except Exception as exc:  # noqa: BLE001 - a plan that cannot be scheduled must not stop the node
                 publish_error(self, self.pub_errors, msg_adapters.DecodeError("$", f"scheduling failed: {exc!r}"),
                               T.PLAN.name, msg.data)
+
+    def _on_interim(self, msg: String) -> None:
+        """An interim front (plan@2, final false) of the running run: kept for selects, not
+        scheduled; a final front of the same run already received wins."""
+        try:
+            ps = msg_adapters.decode_plan(msg.data)
+        except msg_adapters.DecodeError as exc:
+            publish_error(self, self.pub_errors, exc, T.PLAN_INTERIM.name, msg.data)
+            return
+        if self._plans is not None and self._plans.run_id == ps.run_id and self._plans.final:
+            return
+        self._plans = ps
 
     def _on_select(self, msg: String) -> None:
         try:
@@ -110,6 +135,8 @@ class SchedulerNode(Node):
             publish_error(self, self.pub_errors, exc, T.SELECT.name, msg.data, request_id=rid)
             return
         index = sel.plan_index if sel.plan_index is not None else choose(ps.plans, sel.policy)
+        if not ps.final:
+            self._selected_early = ps.run_id
         try:
             self._schedule(index, sel.request_id)
         except Exception as exc:  # noqa: BLE001 - the selection still gets its one answer

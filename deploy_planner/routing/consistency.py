@@ -1,6 +1,6 @@
 """Physical-consistency checks of a :class:`~deploy_planner.model.Plan` against its manifest.
 
-Used by the tests on every plan they produce, and usable on any received plan@1.
+Used by the tests on every plan they produce, and usable on any received plan document.
 :func:`check_plan` returns a list of human-readable problems (empty: consistent):
 
 * mass: the vehicle mass after each release equals the previous mass minus that

@@ -1,4 +1,4 @@
-"""deploy-ops plan: writes a plan@1 plan.json (decodable), the figures, and the Table 4.14-style tables."""
+"""deploy-ops plan: writes a plan@2 plan.json (decodable), the figures, and the Table 4.14-style tables."""
 import json
 
 import yaml
@@ -30,7 +30,7 @@ def test_plan_verb_writes_outputs(tmp_path, capsys):
     assert main(["plan", str(_scenario(tmp_path)), "--seed", "3", "--out", str(out)]) == 0
     text = (out / "plan.json").read_text()
     doc = json.loads(text)
-    assert doc["schema"] == "plan@1" and doc["manifest_id"] == "tiny" and doc["plans"]
+    assert doc["schema"] == "plan@2" and doc["final"] is True and doc["manifest_id"] == "tiny" and doc["plans"]
     ps = decode(text)
     assert len(ps.plans) == len(doc["plans"])
     rel = doc["plans"][0]["releases"][0]

@@ -45,7 +45,7 @@ _SAMPLES = {
     "eval_result": {"schema": "eval_result@1", "request_id": "req-7", "problem": _PROBLEM,
                     "costs": [[120.0, 80.5], [99.0, 120.25]], "legs": [[_LEG], [_LEG, _LEG]],
                     "evaluator": "evaluator-1"},
-    "plan": {"schema": "plan@1", "run_id": "run-1", "manifest_id": "demo", "body": "earth",
+    "plan": {"schema": "plan@2", "run_id": "run-1", "manifest_id": "demo", "body": "earth", "final": True,
              "plans": [{
                  "order": ["sat-2", "sat-1"],
                  "releases": [

@@ -10,15 +10,19 @@ from msg_adapters.codec import DOCUMENTS
 from msg_adapters.topics import TOPICS, topic_for_schema
 
 
-def test_one_topic_per_schema():
-    assert sorted(t.schema for t in TOPICS.values()) == sorted(DOCUMENTS)
+def test_one_topic_per_schema_but_plans():
+    """plan@2 travels on two topics: the final front and the interim ones (final: false)."""
+    schemas = [t.schema for t in TOPICS.values()]
+    assert sorted(set(schemas)) == sorted(DOCUMENTS)
+    assert [s for s in schemas if schemas.count(s) > 1] == ["plan", "plan"]
     assert topic_for_schema("plan").name == "/deploy/plan"
 
 
 def test_latched_topics_are_those_of_design():
     """DESIGN.md's four, and the planner's running-run documents (docs/operations.md)."""
     assert {n for n, t in TOPICS.items() if t.latched} == {
-        "/deploy/manifest", "/deploy/constraints", "/deploy/plan", "/deploy/timeline", "/deploy/eval/problem"}
+        "/deploy/manifest", "/deploy/constraints", "/deploy/plan", "/deploy/timeline", "/deploy/eval/problem",
+        "/deploy/plan/interim"}
     assert all(t.qos["reliability"] == "reliable" for t in TOPICS.values())
 
 
