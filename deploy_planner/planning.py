@@ -28,14 +28,18 @@ from .astro.epochs import iso_to_jd
 from .model import Constraints, Manifest, ModelError, Plan
 from .optimise import (BranchAndBoundSettings, MopsoSettings, PacoSettings, Progress,
                        branch_and_bound, mopso, paco)
+from .optimise.beam import BeamSettings, beam_evaluation_bound, beam_search
 from .optimise.budget import Budget, BudgetGuard
+from .optimise.portfolio import TURNS, PortfolioSettings, portfolio
 from .optimise.encoding import BlockEncoding
 from .routing import legs as _legs
 from .routing.problem import DeploymentProblem, build_plans_and_states
 from .routing.route import LEG_VARIABLES, OBJECTIVES, RouteModel, RouteSettings
 from .transfers.phasing import MODELS as PHASING_MODELS
 
-ALGORITHMS = ("mopso", "hybrid", "paco")
+ALGORITHMS = ("auto", "mopso", "hybrid", "paco", "beam")
+#: The algorithm of a constraints document that names none.
+DEFAULT_ALGORITHM = "auto"
 
 # -- limits (docs/optimisers.md "Budgets", docs/wire_formats.md constraints@1) ----------------
 #: Most particles of one MOPSO swarm (also per branch-and-bound level and P-ACO inner swarm).
@@ -110,6 +114,26 @@ def load_scenario(path) -> Tuple[Manifest, Constraints]:
     return manifest, constraints
 
 
+#: Optimiser keys that choose and tune the search (not the route model): dropped in
+#: operational mode.
+SEARCH_KEYS = ("algorithm", "mopso", "hybrid", "paco", "beam", "auto", "budget")
+
+
+def operational(constraints: Constraints, wall_s: Optional[float] = None) -> Constraints:
+    """``constraints`` with the search settings replaced by the operator default: the
+    portfolio (``auto``) with the default budget, or ``wall_s`` seconds. Scenario files keep
+    the seeds' settings (the validation mode, reproducible); this is the mode an operator uses.
+    The route model's settings (leg variables, fidelity, objective, ...) are kept."""
+    from dataclasses import replace
+
+    opt = {k: v for k, v in constraints.optimiser.items() if k not in SEARCH_KEYS}
+    opt["algorithm"] = "auto"
+    if wall_s is not None:
+        opt["budget"] = {"wall_s": float(wall_s)}
+    check_optimiser(opt)
+    return replace(constraints, optimiser=opt)
+
+
 def _mopso_settings(d: dict, default: MopsoSettings = MopsoSettings()) -> MopsoSettings:
     keys = ("n_particles", "n_generations", "repository_size", "n_div", "inertia", "c1", "c2",
             "mutation_rate", "max_velocity")
@@ -126,11 +150,31 @@ def optimiser_settings(opt: dict):
     Raises ModelError (``document="constraints"``) naming the field of a bad setting.
     """
     check_optimiser(opt)
-    algo = str(opt.get("algorithm", "hybrid"))
+    algo = str(opt.get("algorithm", DEFAULT_ALGORITHM))
     return algo, _settings(algo, opt)
 
 
+def _beam_settings(d: dict) -> BeamSettings:
+    base = BeamSettings()
+    kw = {k: d[k] for k in _BEAM_KEYS if k in d}
+    if "polish" in d:
+        kw["polish"] = _mopso_settings(d["polish"], base.polish)
+    return BeamSettings(**{**{f: getattr(base, f) for f in _BEAM_KEYS + ("polish",)}, **kw})
+
+
 def _settings(algo: str, opt: dict):
+    if algo == "auto":
+        a, base = dict(opt.get("auto", {})), PortfolioSettings()
+        return PortfolioSettings(
+            beam=_beam_settings(dict(opt.get("beam", {}))),
+            mopso=_mopso_settings(opt["mopso"], base.mopso) if "mopso" in opt else base.mopso,
+            paco=_settings("paco", opt) if "paco" in opt else base.paco,
+            hybrid=_settings("hybrid", opt) if "hybrid" in opt else base.hybrid,
+            first_share=float(a.get("first_share", base.first_share)), share=float(a.get("share", base.share)),
+            max_width_factor=int(a.get("max_width_factor", base.max_width_factor)),
+            optimisers=tuple(a.get("optimisers", base.optimisers)))
+    if algo == "beam":
+        return _beam_settings(dict(opt.get("beam", {})))
     if algo == "mopso":
         return _mopso_settings(dict(opt.get("mopso", {})))
     if algo == "hybrid":
@@ -184,6 +228,18 @@ _MOPSO = ("obj", {
     "max_velocity": _null(_num(0.0, lo_open=True)),
 })
 
+_BEAM_KEYS = ("width", "leg_samples", "refine_rounds", "refine_samples", "refine_sigma", "refine_shrink",
+              "children_per_leg", "stochastic", "selection_pressure", "archive_size",
+              "completion_samples", "polish_orders")
+_BEAM = ("obj", {
+    "width": _int(1, 10_000), "leg_samples": _int(1, 10_000), "refine_rounds": _int(0, 100),
+    "refine_samples": _int(1, 10_000), "refine_sigma": ("num", 0.0, 1.0, True),
+    "refine_shrink": ("num", 0.0, 1.0, True), "children_per_leg": _int(1, 1000), "stochastic": ("bool",),
+    "selection_pressure": _num(0.0, 100.0), "archive_size": _int(1, MAX_REPOSITORY),
+    "completion_samples": _int(1, 10_000), "polish_orders": _int(0, 1000), "polish": _MOPSO,
+})
+assert set(_BEAM[1]) == set(_BEAM_KEYS) | {"polish"}
+
 _LEG_BOUNDS = {"a_d": ("bounds", 0.0, 1.0e4), "i_d": ("bounds", 0.0, 180.0),
                "tof1": ("bounds", 0.0, MAX_LEG_DAYS), "tof2": ("bounds", 0.0, MAX_LEG_DAYS),
                "sweep": ("bounds", 0.0, 360.0), "coast": ("bounds", 0.0, MAX_LEG_DAYS),
@@ -197,6 +253,10 @@ OPTIMISER_RULES = ("obj", {
     "budget": _null(("obj", {"wall_s": _null(_num(0.0, MAX_WALL_S, lo_open=True)),
                              "evaluations": _null(_int(1, MAX_EVALUATIONS))})),
     "mopso": _MOPSO,
+    "beam": _BEAM,
+    "auto": ("obj", {"first_share": ("num", 0.0, 1.0, True), "share": ("num", 0.0, 1.0, True),
+                     "max_width_factor": _int(1, 1024),
+                     "optimisers": ("list", ("enum", TURNS), 0, len(TURNS))}),
     "hybrid": ("obj", {
         "r": _int(1, 1000),
         "n_particles": ("list", _int(1, MAX_PARTICLES), 1, 1000),
@@ -344,7 +404,7 @@ def check_optimiser(opt: dict) -> None:
     ``optimiser.mopso.n_particles``.
     """
     _check("optimiser", opt, OPTIMISER_RULES)
-    algo = opt.get("algorithm", "hybrid")
+    algo = opt.get("algorithm", DEFAULT_ALGORITHM)
     try:
         settings = _settings(algo, opt)
         RouteSettings.from_optimiser(opt)
@@ -367,17 +427,27 @@ def run_budget(opt: dict) -> Budget:
                   evaluations=None if evals is None else int(evals))
 
 
-def evaluation_budget(algo: str, settings, n_release: Optional[int]) -> int:
+def evaluation_budget(algo: str, settings, n_release: Optional[int],
+                      n_satellites: Optional[int] = None) -> int:
     """Most route evaluations a run of these settings makes (an upper bound).
 
     MOPSO: n_particles (n_generations + 1). P-ACO: n_generations n_ants times the inner
     swarm's. Branch-and-bound: per level j, branches B_j times n_particles_j
     (n_generations_j + 1), with B_1 = 1 and B_(j+1) at most max_branches and at most the
     level's evaluations; over ceil(n_release / r) levels, or the first level alone when
-    ``n_release`` is None (no manifest yet).
+    ``n_release`` is None (no manifest yet). Beam search: ``beam_evaluation_bound`` for
+    ``n_satellites`` (default ``n_release``; 1 without a manifest). ``auto``: 0, its budget
+    bounds it.
     """
     if algo == "mopso":
         return settings.n_particles * (settings.n_generations + 1)
+    if algo == "beam":
+        if n_release is None:
+            return beam_evaluation_bound(settings, 1)
+        n_sat = n_release if n_satellites is None else n_satellites
+        return beam_evaluation_bound(settings, n_sat, min(n_release, n_sat))
+    if algo == "auto":
+        return 0  # always bounded by its budget (default_budget when none is given)
     if algo == "paco":
         inner = settings.inner
         return settings.n_generations * settings.n_ants * inner.n_particles * (inner.n_generations + 1)
@@ -396,6 +466,8 @@ def evaluation_budget(algo: str, settings, n_release: Optional[int]) -> int:
 
 def _budget_words(algo: str, n: int) -> str:
     what = {"mopso": "n_particles x (n_generations + 1)",
+            "beam": "per level: width x satellites left x (leg_samples + refine_rounds x refine_samples), "
+                    "and the polish",
             "paco": "n_generations x n_ants x inner n_particles x (inner n_generations + 1)",
             "hybrid": "per level: branches x n_particles x (n_generations + 1)"}[algo]
     return (f"the run would make up to {n} route evaluations ({what}); the limit is "
@@ -434,8 +506,8 @@ def check_inputs(manifest: Manifest, constraints: Constraints) -> None:
     for sid in constraints.max_release_days:
         if sid not in ids:
             _fail(field_path("max_release_days", sid), "no satellite of the manifest has this id")
-    algo = opt.get("algorithm", "hybrid")
-    total = evaluation_budget(algo, _settings(algo, opt), n if n_release is None else n_release)
+    algo = opt.get("algorithm", DEFAULT_ALGORITHM)
+    total = evaluation_budget(algo, _settings(algo, opt), n if n_release is None else n_release, n)
     if total > MAX_EVALUATIONS and not run_budget(opt).limited:
         _fail(f"optimiser.{algo}", _budget_words(algo, total) + f" for {n} satellites")
 
@@ -539,6 +611,8 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
         problem = wrap_problem(problem)
     algo, settings = optimiser_settings(constraints.optimiser)
     budget = run_budget(constraints.optimiser)
+    if algo == "auto" and not budget.limited:
+        budget = default_budget(model.N)
     t0 = time.perf_counter()
     enc = BlockEncoding(np.arange(model.N), model.N, model.leg_lower, model.leg_upper,
                         model.leg_integer) if algo == "mopso" else None
@@ -557,16 +631,19 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
         orders, legs = enc.decode(res.X) if res.X.shape[0] else (np.zeros((0, model.N), int),
                                                                   np.zeros((0, model.N * model.k)))
         history, n_eval, cancelled = res.history, res.n_evaluations, res.cancelled
+        found_by = ["mopso"] * len(orders)
+    elif algo == "auto":
+        from dataclasses import replace
+        single = constraints.optimiser.get("objective") == "delta_v"  # P-ACO needs two objectives
+        turns = tuple(t for t in settings.optimisers if t != "paco" or not single)
+        settings = replace(settings, paco=_paco_limits(settings.paco, model), optimisers=turns)
+        res = portfolio(problem, budget, settings, seed=seed, callback=progress)
+        orders, legs, found_by = res.orders, res.leg_vars, res.extra["found_by"]
+        history, n_eval, cancelled = res.history, res.n_evaluations, res.cancelled
     else:
-        fn = branch_and_bound if algo == "hybrid" else paco
+        fn = {"hybrid": branch_and_bound, "paco": paco, "beam": beam_search}[algo]
         if algo == "paco":
-            lim = list(settings.limits)
-            if lim[0] is None and np.isfinite(model.prop_limit):
-                lim[0] = float(model.prop_limit)
-            if lim[1] is None and np.isfinite(model.max_days):
-                lim[1] = float(model.max_days)
-            from dataclasses import replace
-            settings = replace(settings, limits=tuple(lim))
+            settings = _paco_limits(settings, model)
         res = fn(problem, settings, seed=seed, callback=progress)
         if algo == "paco" and res.extra.get("archive") is not None:
             arch = res.extra["archive"]
@@ -574,6 +651,11 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
         else:
             orders, legs = res.orders, res.leg_vars
         history, n_eval, cancelled = res.history, res.n_evaluations, res.cancelled
+        found_by = list(res.extra.get("source") or [algo] * len(orders)) if algo == "beam" else \
+            [algo] * len(orders)
+    finders = {_route_key(model, o, lv): f for o, lv, f in zip(np.asarray(orders).reshape(-1, model.N),
+                                                             np.asarray(legs, float).reshape(len(found_by), model.N * model.k),
+                                                             found_by)}
     counters = dict(model.counters)  # the optimisation's leg-model calls (not the merge's)
     if fronts is not None and fronts.n_published:
         orders = np.asarray(orders, np.int64).reshape(-1, model.N)
@@ -589,6 +671,8 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
         orders, legs, n_undatable = _datable_routes(model, orders, legs)
         plans, S = build_plans_and_states(model, orders, legs) if len(orders) else ([], None)
     idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
+    for q, p in enumerate(plans):
+        p.found_by = finders.get(_route_key(model, orders[q], legs[q]), algo)
     plans = [plans[q] for q in idx]
     S = S[idx] if plans else None
     stopped_by = (guard.stopped_by or "cancelled") if cancelled else None
@@ -599,6 +683,29 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
                    total_dv=[float(x) for x in S[:, model.layout.DV]] if plans else [],
                    counters=counters, n_undatable=n_undatable)
     return plans, info
+
+
+def default_budget(n_satellites: int) -> Budget:
+    """The wall budget of a run that sets none (docs/optimisers.md, "Budgets"): 10 s for up to
+    6 satellites, 60 s up to 40 (the seed 000 chapter-5 and GTOC5 cases), 120 s beyond."""
+    return Budget(wall_s=10.0 if n_satellites <= 6 else 60.0 if n_satellites <= 40 else 120.0)
+
+
+def _paco_limits(settings: PacoSettings, model: RouteModel) -> PacoSettings:
+    """P-ACO's tour-point limits defaulted to the route model's propellant and duration limits."""
+    from dataclasses import replace
+
+    lim = list(settings.limits)
+    if lim[0] is None and np.isfinite(model.prop_limit):
+        lim[0] = float(model.prop_limit)
+    if lim[1] is None and np.isfinite(model.max_days):
+        lim[1] = float(model.max_days)
+    return replace(settings, limits=tuple(lim))
+
+
+def _route_key(model: RouteModel, order, legs) -> tuple:
+    n, k = model.n_release, model.k
+    return tuple(int(x) for x in order[:n]), tuple(np.round(np.asarray(legs, float)[:n * k], 12))
 
 
 def _chain(progress: Optional[ProgressCallback], fronts: Optional[_InterimFronts]):
@@ -651,6 +758,6 @@ def _archive_rows(arch, res):
     return np.asarray(orders), np.asarray(legs)
 
 
-__all__ = ["ALGORITHMS", "EPOCH_MAX", "EPOCH_MIN", "MAX_EVALUATIONS", "MAX_WALL_S", "OPTIMISER_RULES",
+__all__ = ["ALGORITHMS", "DEFAULT_ALGORITHM", "default_budget", "EPOCH_MAX", "EPOCH_MIN", "MAX_EVALUATIONS", "MAX_WALL_S", "OPTIMISER_RULES",
            "RunInfo", "check_inputs", "check_optimiser", "evaluation_budget", "load_scenario",
-           "optimiser_settings", "plan", "run_budget"]
+           "operational", "optimiser_settings", "plan", "run_budget"]

@@ -329,3 +329,55 @@ def test_interim_fronts_are_rate_limited_and_do_not_count_as_leg_calls():
     _, info = plan(man, cons, seed=1, on_front=lambda ps, p: seen.append(p.generation),
                    front_period_s=3600.0)
     assert seen == [0] and info.counters == quiet.counters
+
+
+# -- beam search and the portfolio (issue 14 items 3-4) ----------------------------------------
+
+BEAM_LEGS = {"a_d": [1.1, 1.3], "i_d": [66.0, 66.0], "tof1": [0.45, 0.6], "tof2": [0.45, 0.6]}
+
+
+def test_beam_through_planning_names_its_finders():
+    man = leo_manifest(4)
+    cons = Constraints(optimiser={"algorithm": "beam", "leg_variables": BEAM_LEGS, "beam": {
+        "width": 6, "leg_samples": 6, "refine_rounds": 1, "refine_samples": 4, "polish_orders": 2,
+        "polish": {"n_particles": 6, "n_generations": 3}}})
+    plans, info = plan(man, cons, seed=2)
+    assert info.algorithm == "beam" and plans and info.stopped_by is None
+    assert {p.found_by for p in plans} <= {"beam", "polish"} and all(p.found_by for p in plans)
+    assert_consistent(plans, man)
+
+
+def test_auto_is_the_default_and_spends_the_default_budget_unless_given_one():
+    man = leo_manifest(4)
+    assert planning.default_budget(4).wall_s == 10.0 and planning.default_budget(8).wall_s == 60.0
+    assert planning.default_budget(96).wall_s == 120.0
+    cons = Constraints(optimiser={"leg_variables": BEAM_LEGS, "budget": {"evaluations": 3000},
+                                  "beam": {"width": 6, "leg_samples": 6, "polish_orders": 1}})
+    plans, info = plan(man, cons, seed=0)
+    assert info.algorithm == "auto" and info.stopped_by == "evaluations" and 3000 <= info.n_evaluations
+    assert plans and all(p.found_by in ("beam", "polish", "mopso", "beam-stochastic", "paco", "hybrid")
+                         for p in plans)
+    assert_consistent(plans, man)
+    algo, settings = optimiser_settings({})
+    assert algo == "auto" and settings.optimisers == ("mopso", "beam-stochastic", "paco", "hybrid")
+
+
+def test_auto_with_one_objective_leaves_paco_out():
+    man = leo_manifest(4)
+    cons = Constraints(optimiser={"leg_variables": FIXED, "objective": "delta_v",
+                                  "budget": {"evaluations": 400}})
+    plans, info = plan(man, cons, seed=0)
+    assert plans and "paco" not in {p.found_by for p in plans}
+
+
+@pytest.mark.parametrize("opt,field,words", [
+    ({"beam": {"width": 0}}, "optimiser.beam.width", "must be an integer from 1 to 10000, got 0"),
+    ({"beam": {"refine_sigma": 0}}, "optimiser.beam.refine_sigma", "must be a number > 0 and <= 1, got 0"),
+    ({"auto": {"optimisers": ["mopso", "sa"]}}, "optimiser.auto.optimisers[1]",
+     "must be one of mopso, beam-stochastic, paco, hybrid; got 'sa'"),
+    ({"algorithm": "beam", "beam": {"width": 10000, "leg_samples": 10000}}, "optimiser.beam", None),
+])
+def test_beam_and_auto_settings_are_checked(opt, field, words):
+    with pytest.raises(ModelError) as err:
+        planning.check_inputs(leo_manifest(4), Constraints(optimiser=opt))
+    assert err.value.field == field and (words is None or err.value.reason == words)

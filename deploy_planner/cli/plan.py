@@ -14,13 +14,14 @@ runs the optimiser its constraints name, and writes
 then prints, for the fastest and the cheapest plan, a per-release table like
 seed 000 Table 4.14. A progress line is written to stderr.
 """
+import dataclasses
 import json
 import sys
 import time
 from pathlib import Path
 from typing import Optional
 
-from ..planning import load_scenario, plan
+from ..planning import load_scenario, operational, plan
 from ._format import table
 
 HELP = "optimise a scenario's release order and legs; write plan.json and figures"
@@ -31,6 +32,13 @@ def add_arguments(parser):
     parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     parser.add_argument("--out", default=None, help="output directory (default: plan_<scenario>)")
     parser.add_argument("--quiet", action="store_true", help="no progress line")
+    parser.add_argument("--mode", choices=("seed", "operational"), default=None,
+                        help="seed (default without --budget): the scenario's optimiser settings as "
+                             "written, the seeds' budgets, reproducible; operational (default with "
+                             "--budget): the default portfolio (algorithm auto) within the default "
+                             "budget or --budget")
+    parser.add_argument("--budget", type=float, default=None, metavar="SECONDS",
+                        help="wall-time budget of the run")
     parser.add_argument("--fidelity", choices=("shape_based", "analytical"), default=None,
                         help="low-thrust leg model for this run (overrides optimiser.low_thrust.fidelity)")
     parser.add_argument("--workers", type=int, default=None,
@@ -172,6 +180,13 @@ def _override(constraints, args):
 
 def main(args) -> int:
     manifest, constraints = load_scenario(args.scenario)
+    budget = getattr(args, "budget", None)
+    mode = getattr(args, "mode", None) or ("seed" if budget is None else "operational")
+    if mode == "operational":
+        constraints = operational(constraints, budget)
+    elif budget is not None:
+        constraints = dataclasses.replace(constraints, optimiser=dict(constraints.optimiser,
+                                                                      budget={"wall_s": budget}))
     constraints = _override(constraints, args)
     bar = ProgressLine(enabled=not args.quiet)
     try:
@@ -187,8 +202,14 @@ def main(args) -> int:
     n_feas = sum(p.feasible for p in plans)
     print(f"{manifest.id}: {info.algorithm}, seed {info.seed}, {info.n_evaluations} route evaluations "
           f"in {info.wall_time_s:.1f} s; front of {len(plans)} plans ({n_feas} feasible)")
-    fastest = min(plans, key=lambda p: p.duration)
-    for label, p in (("fastest", fastest), ("cheapest", plans[0])):
+    if info.stopped_by in ("wall_s", "evaluations"):
+        print(f"the run ended with its budget ({info.stopped_by}: {info.budget})")
+    finders = sorted({p.found_by for p in plans if p.found_by})
+    if len(finders) > 1:
+        print("found by: " + ", ".join(f"{f} {sum(p.found_by == f for p in plans)}" for f in finders))
+    feasible = [p for p in plans if p.feasible] or plans
+    fastest = min(feasible, key=lambda p: p.duration)
+    for label, p in (("fastest", fastest), ("cheapest", feasible[0])):
         flag = "" if p.feasible else "  INFEASIBLE: " + "; ".join(p.violations)
         dv = info.total_dv[plans.index(p)]
         print(f"\n{label}: order {p.order}, propellant {p.propellant:.2f} kg, duration {p.duration:.4f} d, "

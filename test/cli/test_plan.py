@@ -163,3 +163,13 @@ def test_long_release_orders_are_shortened_in_panel_titles():
     order = [f"{p}.{k}" for p in range(1, 9) for k in range(1, 6)]
     text = _order_text(order)
     assert len(text) <= 48 and text.startswith("1.1-1.2-") and text.endswith("-8.5 (40 releases)")
+
+
+def test_operational_mode_runs_the_portfolio_within_the_budget(tmp_path, capsys):
+    """--budget: the default portfolio (auto) instead of the scenario's seed settings."""
+    out = tmp_path / "op"
+    assert main(["plan", "scenarios/seed000_4_4_1_leo6.yaml", "--budget", "2", "--quiet", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "seed000_4_4_1_leo6: auto," in text and "the run ended with its budget (wall_s" in text
+    doc = json.loads((out / "plan.json").read_text())
+    assert doc["plans"] and all(p.get("found_by") for p in doc["plans"])

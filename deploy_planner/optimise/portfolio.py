@@ -1,0 +1,228 @@
+"""A portfolio of the route optimisers sharing one archive within one budget (``algorithm: auto``).
+
+The run is a sequence of *phases*, each an optimiser of this package given a slice of the
+budget (:class:`~.budget.Budget`: wall seconds and/or evaluations):
+
+1. a deterministic :func:`~.beam.beam_search` (``first_share`` of the budget);
+2. then, in turn until the budget is spent: :func:`~.mopso.mopso` over the whole order rank and
+   leg variables, warm-started from the archive; a stochastic beam whose width doubles at each
+   turn (up to ``max_width_factor``); :func:`~.paco.paco`; the :func:`~.branch_and_bound.branch_and_bound`
+   hybrid (each ``share`` of the budget; an optimiser that ends before its slice hands over
+   early; ``optimisers`` names the ones taking part).
+
+Every phase's front enters the archive, which keeps the non-dominated routes with the name of
+the phase that found each (``extra["found_by"]``: ``"beam"``, ``"mopso"``, ``"beam-stochastic"``,
+``"paco"``, ``"hybrid"``, ``"polish"`` for the beam's polished legs). Progress is reported with
+the cumulative evaluation count, the stage ``"auto/<phase>"`` and ``front`` the merged archive,
+so a :class:`~.budget.BudgetGuard` around ``callback`` bounds the whole run; a False from the
+callback ends the run with the archive so far.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Callable, List, Optional, Tuple
+
+import numpy as np
+
+from deploy_planner.routing.pareto import non_dominated
+
+from ._common import Callback, Progress, RouteResult, as_rng, child_rng
+from .beam import BeamSettings, beam_search
+from .branch_and_bound import BranchAndBoundSettings, branch_and_bound
+from .budget import Budget, BudgetGuard
+from .encoding import BlockEncoding
+from .mopso import MopsoSettings, mopso
+from .paco import PacoSettings, paco
+from .problem import RouteProblem, leg_count
+
+#: The optimisers a portfolio may take turns with after its first beam.
+TURNS = ("mopso", "beam-stochastic", "paco", "hybrid")
+
+
+def _long_mopso() -> MopsoSettings:
+    return MopsoSettings(n_particles=40, n_generations=100_000, repository_size=100)
+
+
+def _long_paco() -> PacoSettings:
+    return PacoSettings(n_ants=10, n_generations=100_000)
+
+
+@dataclass(frozen=True)
+class PortfolioSettings:
+    """Settings of :func:`portfolio`.
+
+    Attributes:
+        beam: the first (deterministic) beam; the stochastic turns use it with
+            ``stochastic=True`` and a width doubled at each turn.
+        mopso, paco, hybrid: the settings of those turns (their generation counts are upper
+            bounds: a turn ends with its slice of the budget).
+        first_share: fraction of the budget for the first beam (0, 1].
+        share: fraction of the budget for each later turn (0, 1].
+        max_width_factor: largest multiple of ``beam.width`` a stochastic turn uses (>= 1).
+        optimisers: the turns taken, in this order (a subset of :data:`TURNS`).
+    """
+
+    beam: BeamSettings = field(default_factory=BeamSettings)
+    mopso: MopsoSettings = field(default_factory=_long_mopso)
+    paco: PacoSettings = field(default_factory=_long_paco)
+    hybrid: BranchAndBoundSettings = field(default_factory=BranchAndBoundSettings)
+    first_share: float = 0.4
+    share: float = 0.15
+    max_width_factor: int = 16
+    optimisers: Tuple[str, ...] = TURNS
+
+    def __post_init__(self):
+        if not (0.0 < self.first_share <= 1.0 and 0.0 < self.share <= 1.0):
+            raise ValueError("first_share and share must be in (0, 1]")
+        if self.max_width_factor < 1:
+            raise ValueError("max_width_factor must be >= 1")
+        unknown = [o for o in self.optimisers if o not in TURNS]
+        if unknown:
+            raise ValueError(f"unknown portfolio optimisers {unknown}; known: {', '.join(TURNS)}")
+
+
+class _Archive:
+    """Non-dominated complete routes (orders, leg variables, F) with who found each."""
+
+    def __init__(self, n: int, k: int):
+        self.orders = np.zeros((0, n), np.int64)
+        self.legs = np.zeros((0, n * k))
+        self.F = np.zeros((0, 2))
+        self.found_by: List[str] = []
+
+    def add(self, orders, legs, F, labels) -> None:
+        orders = np.asarray(orders, np.int64).reshape(-1, self.orders.shape[1])
+        if not orders.shape[0]:
+            return
+        legs = np.asarray(legs, float).reshape(orders.shape[0], self.legs.shape[1])
+        F = np.asarray(F, float).reshape(-1, 2)
+        ok = np.isfinite(F).all(axis=1)
+        O = np.vstack([self.orders, orders[ok]])
+        L = np.vstack([self.legs, legs[ok]])
+        G = np.vstack([self.F, F[ok]])
+        tags = self.found_by + [t for t, good in zip(labels, ok) if good]
+        keep, seen = [], set()
+        for i in non_dominated(G) if G.shape[0] else []:
+            key = (tuple(O[i]), tuple(np.round(L[i], 12)))
+            if key not in seen:  # the first finder keeps the point
+                seen.add(key)
+                keep.append(i)
+        keep = np.array(sorted(keep), dtype=np.int64)
+        self.orders, self.legs, self.F = O[keep], L[keep], G[keep]
+        self.found_by = [tags[i] for i in keep]
+
+    def snapshot(self):
+        return self.orders.copy(), self.legs.copy(), self.F.copy()
+
+
+def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings = PortfolioSettings(),
+              seed=0, callback: Optional[Callback] = None) -> RouteResult:
+    """Run the portfolio (module docstring) within ``budget`` (which must be limited).
+
+    Returns the archive as a :class:`RouteResult` sorted by F[:, 0]; ``extra["found_by"]``
+    per row, ``extra["phases"]`` one record per phase (name, evaluations, wall seconds, why
+    it ended, archive size after it).
+    """
+    if not budget.limited:
+        raise ValueError("the portfolio needs a budget (wall_s and/or evaluations)")
+    rng = as_rng(seed)
+    n, k = int(problem.n_satellites), leg_count(problem)
+    archive = _Archive(n, k)
+    outer = BudgetGuard(budget, callback)
+    history: List[Progress] = []
+    phases: list = []
+    state = {"offset": 0, "stop": False}
+
+    def slice_of(share: float) -> Budget:
+        left_wall = outer.remaining_s()
+        left_eval = None if budget.evaluations is None else budget.evaluations - state["offset"]
+        wall = None if budget.wall_s is None else min(left_wall, share * budget.wall_s)
+        evals = None if budget.evaluations is None else max(1, min(left_eval, int(share * budget.evaluations)))
+        return Budget(wall_s=max(wall, 1e-3) if wall is not None else None, evaluations=evals)
+
+    def run_phase(name: str, share: float, fn: Callable[[Callback], Tuple[np.ndarray, np.ndarray, np.ndarray, list]]):
+        def relay(p: Progress):
+            current = p.front
+
+            def merged():
+                if current is not None and name == "mopso":
+                    return archive.snapshot()  # MOPSO's front is over its own variables
+                if current is None:
+                    return archive.snapshot()
+                o, lv, F = current()
+                tmp = _Archive(n, k)
+                tmp.add(*archive.snapshot(), archive.found_by)
+                tmp.add(o, lv, F, [name] * len(F))
+                return tmp.snapshot()
+            q = dataclasses.replace(p, n_evaluations=state["offset"] + p.n_evaluations,
+                                    stage=f"auto/{name}:{p.stage}", front=merged)
+            history.append(dataclasses.replace(q, front=None))
+            if outer(q) is False:
+                state["stop"] = True
+                return False
+            return True
+
+        guard = BudgetGuard(slice_of(share), relay)
+        orders, legs, F, labels, n_eval = fn(guard)
+        archive.add(orders, legs, F, labels)
+        state["offset"] += n_eval
+        phases.append({"phase": name, "evaluations": int(n_eval), "wall_s": round(guard.elapsed_s(), 3),
+                       "ended_by": guard.stopped_by or "done", "archive": len(archive.found_by)})
+        if outer.spent(state["offset"]) is not None and outer.stopped_by is None:
+            outer.stopped_by = outer.spent(state["offset"])
+            state["stop"] = True
+
+    def beam_phase(s: BeamSettings, label: str):
+        def fn(cb):
+            res = beam_search(problem, s, seed=child_rng(rng), callback=cb)
+            src = res.extra.get("source") or ["beam"] * len(res.F)
+            tags = [label if t == "beam" else t for t in src]
+            return res.orders, res.leg_vars, res.F, tags, res.n_evaluations
+        return fn
+
+    def mopso_fn(cb):
+        enc = BlockEncoding(np.arange(n), n, np.asarray(problem.leg_lower), np.asarray(problem.leg_upper),
+                            np.asarray(getattr(problem, "leg_integer", np.zeros(k, bool))))
+
+        def evaluate(X):
+            o, lv = enc.decode(X)
+            return problem.evaluate_partial(problem.initial_state(), o, lv)[0]
+        x0 = enc.encode(archive.orders, archive.legs) if len(archive.found_by) else None
+        res = mopso(evaluate, enc.variables, settings.mopso, seed=child_rng(rng), callback=cb, x0=x0)
+        o, lv = enc.decode(res.X) if res.X.shape[0] else (np.zeros((0, n), np.int64), np.zeros((0, n * k)))
+        return o, lv, res.F, ["mopso"] * len(res.F), res.n_evaluations
+
+    def route_fn(fn_opt, s, label):
+        def fn(cb):
+            res = fn_opt(problem, s, seed=child_rng(rng), callback=cb)
+            arch = res.extra.get("archive") if label == "paco" else None
+            if arch is not None:
+                return arch["orders"], arch["leg_vars"], arch["F"], [label] * len(arch["F"]), res.n_evaluations
+            return res.orders, res.leg_vars, res.F, [label] * len(res.F), res.n_evaluations
+        return fn
+
+    run_phase("beam", settings.first_share, beam_phase(settings.beam, "beam"))
+    turn = 0
+    while not state["stop"] and settings.optimisers:
+        name = settings.optimisers[turn % len(settings.optimisers)]
+        if name == "mopso":
+            fn = mopso_fn
+        elif name == "beam-stochastic":
+            factor = min(settings.max_width_factor, 2 ** (turn // len(settings.optimisers) + 1))
+            s = dataclasses.replace(settings.beam, stochastic=True, width=settings.beam.width * factor)
+            fn = beam_phase(s, "beam-stochastic")
+        elif name == "paco":
+            fn = route_fn(paco, settings.paco, "paco")
+        else:
+            fn = route_fn(branch_and_bound, settings.hybrid, "hybrid")
+        run_phase(name, settings.share, fn)
+        turn += 1
+    O, L, F = archive.snapshot()
+    order = np.argsort(F[:, 0], kind="stable")
+    O, L, F = O[order], L[order], F[order]
+    found_by = [archive.found_by[i] for i in order]
+    cancelled = outer.stopped_by == "cancelled"
+    return RouteResult(np.hstack([O.astype(float), L]), F, history, state["offset"], cancelled, None,
+                       {"found_by": found_by, "phases": phases, "stopped_by": outer.stopped_by},
+                       orders=O, leg_vars=L, states=[None] * len(found_by))
