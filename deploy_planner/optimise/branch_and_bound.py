@@ -61,10 +61,15 @@ class BranchAndBoundSettings:
     r_perc: float = 0.05
     max_branches: Optional[int] = 64
     mopso: MopsoSettings = field(default_factory=MopsoSettings)
+    #: leg-variable draws per partial branch when a run stopped before its last level
+    #: completes its branches (>= 1)
+    completion_samples: int = 8
 
     def __post_init__(self):
         if self.r < 1:
             raise ValueError("r must be >= 1")
+        if self.completion_samples < 1:
+            raise ValueError("completion_samples must be >= 1")
         if self.max_branches is not None and self.max_branches < 1:
             raise ValueError("max_branches must be >= 1 or None")
 
@@ -128,8 +133,10 @@ def branch_and_bound(problem: RouteProblem, settings: BranchAndBoundSettings = B
     one :class:`Progress` per lockstep generation; its hypervolume is NaN
     during the iterations on partial routes. Cancelling (callback returns
     False) during the last iteration returns the non-dominated complete routes
-    evaluated so far; before it, an empty front (``extra['partial']`` holds
-    the surviving partial routes).
+    evaluated so far; before it, the surviving partial routes (``extra['partial']``)
+    completed by the unreleased satellites in index order with leg variables drawn
+    uniformly (``completion_samples`` per branch, one batch, not optimised): a run
+    stopped early by its budget still returns complete routes.
     """
     rng = as_rng(seed)
     n = int(problem.n_satellites)
@@ -186,10 +193,36 @@ def branch_and_bound(problem: RouteProblem, settings: BranchAndBoundSettings = B
         levels.append({"level": j + 1, "branches": len(jobs), "survivors": len(children),
                        "evaluations": level_eval})
         if cancelled and not last:
-            return _result(problem, [], history, n_eval, n_failed, True, ref, levels, k,
+            done, n_done = _complete(problem, children or branches, n, k, lo, hi, integer, rng,
+                                     settings.completion_samples)
+            return _result(problem, done, history, n_eval + n_done, n_failed, True, ref, levels, k,
                            partial=children)
         branches = children
     return _result(problem, branches, history, n_eval, n_failed, cancelled, ref, levels, k)
+
+
+def _complete(problem, branches, n: int, k: int, lo, hi, integer, rng, samples: int):
+    """(complete branches, evaluations): each partial branch extended by its unreleased
+    satellites in index order, ``samples`` uniform draws of their leg variables, in one call
+    per branch; the non-dominated ones are kept by :func:`_result`."""
+    from ._common import Variables
+
+    out, n_eval = [], 0
+    for b in branches:
+        rest = np.array(sorted(set(range(n)) - set(b.order)), dtype=np.int64)
+        if rest.size == 0:
+            out.append(b)
+            continue
+        m = samples if k else 1
+        legs = Variables(np.tile(lo, rest.size), np.tile(hi, rest.size), np.tile(integer, rest.size)
+                         ).sample(rng, m) if k else np.zeros((m, 0))
+        F, states = problem.evaluate_partial(b.state, np.repeat(rest[None, :], m, axis=0), legs)
+        F = sanitise(F, m)
+        n_eval += m
+        for i in np.flatnonzero(np.isfinite(F).all(axis=1)):
+            out.append(Branch(b.order + tuple(int(x) for x in rest), np.concatenate([b.leg_vars, legs[i]]),
+                              F[i].copy(), states[i]))
+    return out, n_eval
 
 
 def _last_level_front(jobs, n: int, k: int):

@@ -106,8 +106,12 @@ def test_cancellation_in_first_and_last_level():
     problem = SyntheticRoute(5, seed=1, levels=3)
     s = BranchAndBoundSettings(r=3, n_particles=(8, 4), n_generations=(6, 4))
     early = branch_and_bound(problem, s, seed=0, callback=lambda p: p.generation < 2)
-    assert early.cancelled and early.F.shape == (0, 2) and len(early.history) == 3
-    assert len(early.extra["partial"]) > 0
+    assert early.cancelled and len(early.history) == 3 and len(early.extra["partial"]) > 0
+    # stopped before the last level (a spent budget): the partial routes completed, not nothing
+    assert early.F.shape[0] > 0 and (np.sort(early.orders, axis=1) == np.arange(5)).all()
+    np.testing.assert_allclose(problem.evaluate_partial(problem.initial_state(), early.orders,
+                                                        early.leg_vars)[0], early.F)
+    assert early.n_evaluations == early.history[-1].n_evaluations + 8 * len(early.extra["partial"])
     late = branch_and_bound(problem, s, seed=0, callback=lambda p: p.info["level"] < 2)
     assert late.cancelled and late.F.shape[0] > 0
     assert late.history[-1].stage == "level 2/2"
