@@ -30,7 +30,7 @@ With ``--scenarios`` (default on) both full scenarios are also planned at their 
 
 Leg kernels run on the model's default thread pool (``optimiser.workers``: the machine's
 cores). Run: ``NUMBA_CACHE_DIR=.numba_cache .venv/bin/python bench/bench_scaling.py``
-(``--no-scenarios``, ``--batch``, ``--repeats``, ``--plot PATH``).
+(``--no-scenarios``, ``--no-scaling``, ``--batch``, ``--repeats``, ``--plot PATH``).
 """
 import argparse
 import dataclasses
@@ -225,6 +225,8 @@ def main(argv=None) -> int:
     ap.add_argument("--batch", type=int, default=200)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--no-scenarios", dest="scenarios", action="store_false")
+    ap.add_argument("--no-scaling", dest="scaling", action="store_false",
+                    help="only plan the full scenarios (no table over N, no plot)")
     ap.add_argument("--families", default="walker_lt,sso_imp")
     ap.add_argument("--plot", default=str(ROOT / "docs" / "scaling.png"))
     ap.add_argument("--json", default=None, help="also write the results to this file")
@@ -238,7 +240,7 @@ def main(argv=None) -> int:
         return 0
     print(f"load average at start: {os.getloadavg()}, cores: {os.cpu_count()}", flush=True)
     rows = []
-    for fam in a.families.split(","):
+    for fam in (a.families.split(",") if a.scaling else []):
         for n in SIZES[fam]:
             r = _run_child([fam, str(n), str(a.batch), str(a.repeats)])
             rows.append(r)
@@ -255,7 +257,7 @@ def main(argv=None) -> int:
     print(f"load average at end: {os.getloadavg()}")
     print()
     print(table(rows, scen))
-    if a.plot:
+    if a.plot and rows:
         plot(rows, Path(a.plot))
         print(f"\nwrote {a.plot}")
     if a.json:

@@ -14,7 +14,7 @@
 # The launcher injects the tug with all satellites on plane 1 (10:30, 550 km): the start orbit.
 # The tug sweeps east: drift orbits below the planes (a_d 350-525 km, 1.0549-1.0823 DU) have a faster
 # nodal rate (350 km: +0.106 deg/d relative, 2.5 deg in 24 d for 2 x 112 m/s). Delta-v x drift time per
-# degree is about v / (3.5 raan_dot) = 2.2 km/s d per leg, so 11 drifts over ~600 d cost ~0.9 km/s.
+# degree is about v / (3.5 raan_dot) = 2.2 km/s d per leg, so 11 drifts of ~50 d cost ~1.2 km/s.
 # Sized by hand routes (planes in LTAN order, one a_d for every drift, Hohmann-time legs) with this load:
 # a_d 1.0666 DU 694.2 kg / 485 d, 1.0705 DU 597.4 kg / 597 d (feasible), 1.0627 DU short of propellant,
 # 1.0744 DU over 730 d: the 700 kg load admits a band of feasible plans, none of them free.
@@ -23,7 +23,8 @@
 # (0.5 ((a_1 + a_d) / 2 a_1)^1.5); a 180-deg Lambert arc away from them costs much more (0.495 instead of 0.490
 # at a_d 1.06: 135 instead of 96 m/s), hence the narrow bounds.
 # Phasing: tangent ellipse, f_bound 0.998 (waiting orbit within 0.2 % of a: 15.1 m/s a manoeuvre, 0.062 d per
-# degree of phase). Mission at most 730 d. Optimiser: hybrid r = 6 (8 levels), ~50 s on the 2-core machine.
+# degree of phase). Mission at most 730 d. Optimiser: hybrid r = 6 (8 levels), 28-53 s on the 2-core machine,
+# feasible at seeds 0-4.
 manifest:
   schema: manifest@1
   id: rideshare48_sso_impulsive

@@ -13,7 +13,8 @@
 # Phasing: seed 000 §4.3 impulsive approximation with gravity loss (circular_hohmann), f_bound 0.995
 # (a_2 > 0.995 a_1: 12 revolutions, 0.94 d and ~1.4 kg for 30 deg; with the seed's 0.97: 2 revolutions and
 # ~8.4 kg, for each of the 88 phasings). Drift variables as seed000_5_2_2_walker8x5 (Table 5.7): a_d [1.0314, 1.5] DU, i_d 53 deg.
-# Optimiser: hybrid r = 6 (16 levels), 8 branches a level, ~50 s on the 2-core machine.
+# Optimiser: hybrid r = 6 (16 levels), 8 branches a level, a larger first level (with N_p [20, 15], M_gen
+# [20, 10] seed 1 found no feasible plan); 43-53 s on the 2-core machine, feasible at seeds 0-4.
 manifest:
   schema: manifest@1
   id: walker96_low_thrust
@@ -125,7 +126,7 @@ constraints:
   penalty_factor: 1000.0
   optimiser:
     algorithm: hybrid
-    hybrid: {r: 6, n_particles: [20, 15], n_generations: [20, 10], max_branches: 8}
+    hybrid: {r: 6, n_particles: [60, 15], n_generations: [40, 10], max_branches: 8}
     low_thrust: {fidelity: shape_based}
     start_on_first_orbit: true
     phasing: {f_bound: 0.995, model: circular_hohmann}
