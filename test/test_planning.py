@@ -355,7 +355,7 @@ def test_auto_is_the_default_and_spends_the_default_budget_unless_given_one():
                                   "beam": {"width": 6, "leg_samples": 6, "polish_orders": 1}})
     plans, info = plan(man, cons, seed=0)
     assert info.algorithm == "auto" and info.stopped_by == "evaluations" and 3000 <= info.n_evaluations
-    assert plans and all(p.found_by in ("beam", "polish", "mopso", "beam-stochastic", "paco", "hybrid")
+    assert plans and all(p.found_by in ("beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid")
                          for p in plans)
     assert_consistent(plans, man)
     algo, settings = optimiser_settings({})

@@ -5,13 +5,15 @@ budget (:class:`~.budget.Budget`: wall seconds and/or evaluations):
 
 1. a deterministic :func:`~.beam.beam_search` (``first_share`` of the budget);
 2. then, in turn until the budget is spent: :func:`~.mopso.mopso` over the whole order rank and
-   leg variables, warm-started from the archive; a stochastic beam whose width doubles at each
-   turn (up to ``max_width_factor``); :func:`~.paco.paco`; the :func:`~.branch_and_bound.branch_and_bound`
+   leg variables, warm-started from the archive; a wide beam (:func:`wide_beam`, deterministic
+   and stochastic on alternate turns) whose width doubles after a turn that took less than 0.4
+   of its slice and halves after one its slice cut short (none any more once the narrowest was
+   cut: evaluations too dear for it, e.g. low-thrust legs in a 10 s budget); :func:`~.paco.paco`; the :func:`~.branch_and_bound.branch_and_bound`
    hybrid (each ``share`` of the budget; an optimiser that ends before its slice hands over
    early; ``optimisers`` names the ones taking part).
 
 Every phase's front enters the archive, which keeps the non-dominated routes with the name of
-the phase that found each (``extra["found_by"]``: ``"beam"``, ``"mopso"``, ``"beam-stochastic"``,
+the phase that found each (``extra["found_by"]``: ``"beam"``, ``"mopso"``, ``"beam-wide"``, ``"beam-stochastic"``,
 ``"paco"``, ``"hybrid"``, ``"polish"`` for the beam's polished legs). Progress is reported with
 the cumulative evaluation count, the stage ``"auto/<phase>"`` and ``front`` the merged archive,
 so a :class:`~.budget.BudgetGuard` around ``callback`` bounds the whole run; a False from the
@@ -20,6 +22,7 @@ callback ends the run with the archive so far.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Callable, List, Optional, Tuple
 
@@ -48,28 +51,38 @@ def _long_paco() -> PacoSettings:
     return PacoSettings(n_ants=10, n_generations=100_000)
 
 
+def _wide_default() -> BeamSettings:
+    """The first wide beam (tuned on GTOC5 case 2: 19.1 km/s in about 4 s at width 128,
+    against 20.9 with the first beam's settings; docs/optimisers.md)."""
+    return BeamSettings(width=64, leg_samples=96, refine_rounds=3, refine_samples=32, children_per_leg=2,
+                        polish_orders=8, polish=MopsoSettings(n_particles=30, n_generations=40,
+                                                              repository_size=40))
+
+
 @dataclass(frozen=True)
 class PortfolioSettings:
     """Settings of :func:`portfolio`.
 
     Attributes:
-        beam: the first (deterministic) beam; the stochastic turns use it with
-            ``stochastic=True`` and a width doubled at each turn.
+        beam: the first (deterministic) beam.
+        wide: the first wide beam of the later turns (its width doubles or halves from turn
+            to turn, see the module docstring).
         mopso, paco, hybrid: the settings of those turns (their generation counts are upper
             bounds: a turn ends with its slice of the budget).
         first_share: fraction of the budget for the first beam (0, 1].
         share: fraction of the budget for each later turn (0, 1].
-        max_width_factor: largest multiple of ``beam.width`` a stochastic turn uses (>= 1).
+        max_width_factor: largest multiple of ``wide.width`` a wide turn uses (>= 1).
         optimisers: the turns taken, in this order (a subset of :data:`TURNS`).
     """
 
     beam: BeamSettings = field(default_factory=BeamSettings)
+    wide: BeamSettings = field(default_factory=_wide_default)
     mopso: MopsoSettings = field(default_factory=_long_mopso)
     paco: PacoSettings = field(default_factory=_long_paco)
     hybrid: BranchAndBoundSettings = field(default_factory=BranchAndBoundSettings)
     first_share: float = 0.4
     share: float = 0.15
-    max_width_factor: int = 16
+    max_width_factor: int = 8
     optimisers: Tuple[str, ...] = TURNS
 
     def __post_init__(self):
@@ -116,6 +129,14 @@ class _Archive:
         return self.orders.copy(), self.legs.copy(), self.F.copy()
 
 
+def wide_beam(settings: PortfolioSettings, level: int, stochastic: bool) -> BeamSettings:
+    """The beam of a wide turn: ``settings.wide`` with its width times 2**(level - 1), at most
+    ``max_width_factor`` times its own."""
+    w = settings.wide
+    width = w.width * min(2 ** (level - 1), settings.max_width_factor)
+    return dataclasses.replace(w, width=width, stochastic=stochastic)
+
+
 def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings = PortfolioSettings(),
               seed=0, callback: Optional[Callback] = None) -> RouteResult:
     """Run the portfolio (module docstring) within ``budget`` (which must be limited).
@@ -132,7 +153,7 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     outer = BudgetGuard(budget, callback)
     history: List[Progress] = []
     phases: list = []
-    state = {"offset": 0, "stop": False}
+    state = {"offset": 0, "stop": False, "wide": 1}  # wide: the next wide beam's level
 
     def slice_of(share: float) -> Budget:
         left_wall = outer.remaining_s()
@@ -209,14 +230,25 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
         if name == "mopso":
             fn = mopso_fn
         elif name == "beam-stochastic":
-            factor = min(settings.max_width_factor, 2 ** (turn // len(settings.optimisers) + 1))
-            s = dataclasses.replace(settings.beam, stochastic=True, width=settings.beam.width * factor)
-            fn = beam_phase(s, "beam-stochastic")
+            if not state["wide"]:  # the smallest wide beam did not fit in a slice: none again
+                turn += 1
+                if all(o == "beam-stochastic" for o in settings.optimisers):
+                    break
+                continue
+            stochastic = (turn // len(settings.optimisers)) % 2 == 1  # deterministic first
+            fn = beam_phase(wide_beam(settings, state["wide"], stochastic),
+                            "beam-stochastic" if stochastic else "beam-wide")
         elif name == "paco":
             fn = route_fn(paco, settings.paco, "paco")
         else:
             fn = route_fn(branch_and_bound, settings.hybrid, "hybrid")
         run_phase(name, settings.share, fn)
+        if name == "beam-stochastic":  # size the next wide beam by how this one fared
+            last, slice_s = phases[-1], (budget.wall_s or math.inf) * settings.share
+            if last["ended_by"] != "done":
+                state["wide"] -= 1
+            elif last["wall_s"] < 0.4 * slice_s and state["wide"] < 4:
+                state["wide"] += 1
         turn += 1
     O, L, F = archive.snapshot()
     order = np.argsort(F[:, 0], kind="stable")

@@ -12,6 +12,8 @@ from deploy_planner.routing.pareto import non_dominated
 SMALL = PortfolioSettings(
     beam=BeamSettings(width=6, leg_samples=4, refine_rounds=1, refine_samples=3, polish_orders=1,
                       polish=MopsoSettings(n_particles=4, n_generations=2, repository_size=10)),
+    wide=BeamSettings(width=8, leg_samples=6, refine_rounds=1, refine_samples=3, polish_orders=1,
+                      polish=MopsoSettings(n_particles=4, n_generations=2, repository_size=10)),
     mopso=MopsoSettings(n_particles=8, n_generations=1000),
     paco=PacoSettings(n_ants=3, n_generations=1000, inner=MopsoSettings(n_particles=4, n_generations=2)),
     hybrid=BranchAndBoundSettings(r=2, n_particles=(6, 4), n_generations=(3, 2)),
@@ -26,7 +28,7 @@ def test_every_turn_runs_and_the_archive_is_the_union_front(truth5):
     assert res.n_evaluations == sum(ph["evaluations"] for ph in res.extra["phases"])
     assert 6000 <= res.n_evaluations < 6000 + 2000  # stops at the first batch boundary after
     assert res.F.shape[0] == len(res.extra["found_by"]) and set(res.extra["found_by"]) <= {
-        "beam", "polish", "mopso", "beam-stochastic", "paco", "hybrid"}
+        "beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid"}
     np.testing.assert_allclose(p.evaluate_partial(p.initial_state(), res.orders, res.leg_vars)[0], res.F)
     assert len(non_dominated(res.F)) == res.F.shape[0] and (np.diff(res.F[:, 0]) >= 0).all()
     assert truth5.ratio(res.F) > 0.97
