@@ -64,3 +64,31 @@ def test_interim_fronts_then_a_final_one_that_dominates_them(nodes, probe):
                                                                        request_id="late-1")))
     probe.spin_until(lambda: any(d.get("request_id") == "late-1" for d in probe.docs(T.TIMELINE.name)),
                      30, "the late select's timeline")
+
+
+@pytest.mark.timeout(150)
+def test_the_default_portfolio_runs_through_the_evaluator_nodes(nodes, probe):
+    """algorithm auto (the default) with remote evaluation: every phase's batches go to the
+    evaluator, the run ends with its budget and its plans say who found them."""
+    nodes.start("planner", params={"evaluator_wait_s": 10.0, "local_fallback": False,
+                                   "interim_period_s": 0.0})
+    nodes.start("evaluator", name="evaluator_1")
+    probe.wait_readers(T.MANIFEST, ["planner", "evaluator_1"], 60)
+    probe.wait_writers(T.EVAL_RESULT, ["evaluator_1"], 60)
+    m, c = scenario(manifest_id="portfolio")
+    opt = {k: v for k, v in c.optimiser.items() if k not in ("algorithm", "mopso")}
+    opt.update(budget={"evaluations": 1500}, beam={"width": 4, "leg_samples": 4, "refine_rounds": 1,
+                                                     "refine_samples": 2, "polish_orders": 1,
+                                                     "polish": {"n_particles": 4, "n_generations": 1}})
+    c = replace(c, optimiser=opt)
+    mt, ct = texts(m, c)
+    probe.publish(T.CONSTRAINTS, ct)
+    probe.publish(T.MANIFEST, mt)
+    probe.spin_until(lambda: _terminal(probe, "portfolio"), 120, "the run's end")
+    assert _terminal(probe, "portfolio")["state"] == "finished"
+    probe.spin_until(lambda: any(d["manifest_id"] == "portfolio" for d in probe.docs(T.PLAN.name)), 30, "plan")
+    doc = [d for d in probe.docs(T.PLAN.name) if d["manifest_id"] == "portfolio"][-1]
+    assert doc["plans"] and {p["found_by"] for p in doc["plans"]} <= {
+        "beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid"}
+    served = [d for d in probe.docs(T.EVAL_RESULT.name) if d.get("evaluator") == "evaluator_1"]
+    assert served, "no batch reached the evaluator node"
