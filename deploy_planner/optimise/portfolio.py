@@ -3,7 +3,9 @@
 The run is a sequence of *phases*, each an optimiser of this package given a slice of the
 budget (:class:`~.budget.Budget`: wall seconds and/or evaluations):
 
-1. a deterministic :func:`~.beam.beam_search` (``first_share`` of the budget);
+1. a deterministic :func:`~.beam.beam_search` (``first_share`` of the budget), made narrower by
+   :func:`fit_beam` when its evaluation bound would not fit in its slice at the leg rate that
+   one probe batch of random routes measures;
 2. then, in turn until the budget is spent: :func:`~.mopso.mopso` over the whole order rank and
    leg variables, warm-started from the archive; a wide beam (:func:`wide_beam`, deterministic
    and stochastic on alternate turns) whose width doubles after a turn that took less than 0.4
@@ -137,6 +139,56 @@ def wide_beam(settings: PortfolioSettings, level: int, stochastic: bool) -> Beam
     return dataclasses.replace(w, width=width, stochastic=stochastic)
 
 
+def _n_release(problem, n: int) -> int:
+    """Satellites a route releases (the problem's, or its route model's, n_release; else N)."""
+    model = getattr(problem, "model", None)
+    nr = getattr(problem, "n_release", None) or getattr(model, "n_release", None)
+    return int(nr) if nr else n
+
+
+#: Random complete routes evaluated to measure the leg rate before the first beam.
+PROBE_ROUTES = 32
+
+
+def _leg_rate(problem, n: int, k: int, rng, state) -> float:
+    """Legs evaluated per second, from one batch of PROBE_ROUTES random complete routes (its
+    evaluations are counted, its routes not kept)."""
+    import time
+
+    from ._common import Variables
+
+    orders = np.argsort(rng.random((PROBE_ROUTES, n)), axis=1)
+    lo, hi = np.asarray(problem.leg_lower, float), np.asarray(problem.leg_upper, float)
+    integer = np.asarray(getattr(problem, "leg_integer", np.zeros(k, bool)), bool)
+    legs = Variables(np.tile(lo, n), np.tile(hi, n), np.tile(integer, n)).sample(rng, PROBE_ROUTES) \
+        if k else np.zeros((PROBE_ROUTES, 0))
+    t0 = time.perf_counter()
+    problem.evaluate_partial(problem.initial_state(), orders, legs)
+    state["offset"] += PROBE_ROUTES
+    return PROBE_ROUTES * n / max(time.perf_counter() - t0, 1e-6)
+
+
+def fit_beam(s: BeamSettings, n: int, n_release: int, max_rows: float) -> BeamSettings:
+    """``s`` with its width, leg samples and refinement samples halved in turn until its
+    evaluation bound (rows, one leg each) fits ``max_rows``, or at their floors (width 2,
+    4 leg samples, 2 refinement samples): a first beam that can end within its slice on
+    large cases (48 satellites: about 1.3 million rows at the defaults)."""
+    from .beam import beam_evaluation_bound
+
+    turn = 0
+    while beam_evaluation_bound(s, n, n_release) > max_rows:
+        if s.width <= 2 and s.leg_samples <= 4 and s.refine_samples <= 2:
+            break
+        if turn % 3 == 0 and s.width > 2:
+            s = dataclasses.replace(s, width=max(2, s.width // 2))
+        elif turn % 3 == 1 and s.leg_samples > 4:
+            s = dataclasses.replace(s, leg_samples=max(4, s.leg_samples // 2))
+        elif s.refine_samples > 2:
+            s = dataclasses.replace(s, refine_samples=max(2, s.refine_samples // 2))
+        turn += 1
+    return s
+
+
 def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings = PortfolioSettings(),
               seed=0, callback: Optional[Callback] = None) -> RouteResult:
     """Run the portfolio (module docstring) within ``budget`` (which must be limited).
@@ -223,7 +275,14 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
             return res.orders, res.leg_vars, res.F, [label] * len(res.F), res.n_evaluations
         return fn
 
-    run_phase("beam", settings.first_share, beam_phase(settings.beam, "beam"))
+    first = settings.beam
+    if budget.wall_s is not None or budget.evaluations is not None:
+        rows = _leg_rate(problem, n, k, rng, state) * budget.wall_s * settings.first_share \
+            if budget.wall_s is not None else math.inf
+        if budget.evaluations is not None:
+            rows = min(rows, settings.first_share * budget.evaluations)
+        first = fit_beam(first, n, _n_release(problem, n), rows)
+    run_phase("beam", settings.first_share, beam_phase(first, "beam"))
     turn = 0
     while not state["stop"] and settings.optimisers:
         name = settings.optimisers[turn % len(settings.optimisers)]

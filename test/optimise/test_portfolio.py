@@ -69,3 +69,16 @@ def test_settings_are_checked():
         PortfolioSettings(share=0.0)
     with pytest.raises(ValueError):
         portfolio(None, Budget(), SMALL)
+
+
+def test_fit_beam_narrows_the_first_beam_to_its_rows():
+    from deploy_planner.optimise import beam_evaluation_bound
+    from deploy_planner.optimise.portfolio import fit_beam
+
+    s = BeamSettings()
+    assert fit_beam(s, 6, 6, 10 ** 9) == s
+    big = beam_evaluation_bound(s, 48)
+    fitted = fit_beam(s, 48, 48, big / 20)
+    assert beam_evaluation_bound(fitted, 48) <= big / 20 < big
+    floor = fit_beam(s, 48, 48, 1)
+    assert (floor.width, floor.leg_samples, floor.refine_samples) == (2, 4, 2)
