@@ -8,6 +8,11 @@ topic the messages the probe saw against the messages in the bags. A message mis
 bag is *in a recorder outage* when the probe saw it between a SIGKILL of the recorder (less one
 flush period: the killed writer's buffer) and the restarted recorder's return to the graph (plus
 a margin for its subscriptions to match); any other missing message is a loss.
+
+Before it publishes on a console topic (:data:`CONSOLE_TOPICS`) the probe waits for the recorder
+as the ``deploy-ops`` verbs do (``Probe.wait_recorder``, deploy_planner.cli._wait_recorder), each
+action of the soak being one console session; ``Figures.recorder_waits`` counts the outcomes and
+the time spent.
 """
 from __future__ import annotations
 
@@ -66,6 +71,7 @@ class Figures:
     lost: List[dict] = field(default_factory=list)
     outages: List[tuple] = field(default_factory=list)
     recorder_waits: collections.Counter = field(default_factory=collections.Counter)
+    lost_in_outages: List[dict] = field(default_factory=list)
 
     def as_dict(self) -> dict:
         return {"duration_s": round(self.duration_s, 1), "sent": dict(self.sent),
@@ -74,7 +80,7 @@ class Figures:
                 "selects": dict(self.selects), "cancels": dict(self.cancels), "kills": dict(self.kills),
                 "restarts": self.restarts, "timelines": self.timelines, "bags": self.bags,
                 "recorder_outages_s": self.outages, "recorder_waits": dict(self.recorder_waits),
-                "lost": self.lost,
+                "lost": self.lost, "lost_in_outages": self.lost_in_outages,
                 "per_topic": self.per_topic}
 
 
@@ -84,6 +90,7 @@ class Soak:
         self.rng = random.Random(seed)
         self.fig = Figures()
         self.seen_at: Dict[str, List[tuple]] = {name: [] for name in T.TOPICS}
+        self.seen_wall: Dict[str, List[float]] = {name: [] for name in T.TOPICS}  # time.time() of each
         self.outages: List[list] = []  # [start, end] monotonic
         self._recorder_up = True
         self.t0 = time.monotonic()
@@ -100,11 +107,12 @@ class Soak:
         end = time.monotonic() + seconds
         while True:
             self.probe.executor.spin_once(timeout_sec=0.02)
-            now = time.monotonic()
+            now, wall = time.monotonic(), time.time()
             for name, got in self.probe.got.items():
                 seen = self.seen_at[name]
                 for text in got[len(seen):]:
                     seen.append((now, text))
+                    self.seen_wall[name].append(wall)
             self._watch_recorder(now)
             if now >= end:
                 return
@@ -274,6 +282,7 @@ class Soak:
         import re
         fig.restarts = dict(collections.Counter(re.findall(r"restarted (\S+) \(restart", log)))
         in_bags: Dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
+        stamps: Dict[tuple, List[float]] = collections.defaultdict(list)  # (topic, text) -> log times [s]
         paths = sorted(self.bag_dir.glob("**/*.mcap"))
         reported: Dict[str, int] = collections.Counter()
         for path in paths:
@@ -281,27 +290,61 @@ class Soak:
             fig.bags[path.name] = len(messages)
             for m in messages:
                 in_bags[m.topic][m.text] += 1
+                stamps[(m.topic, m.text)].append(m.stamp_ns * 1e-9)
             for topic, n in _reported_losses(path).items():
                 reported[topic] += n
         for name, seen in self.seen_at.items():
-            missing = collections.Counter(t for _, t in seen) - in_bags[name]
+            copies = collections.defaultdict(list)  # text -> [(wall, monotonic)] as the probe saw them
+            for (at, text), wall in zip(seen, self.seen_wall[name]):
+                copies[text].append((wall, at))
             outage = other = 0
-            seen_times = collections.defaultdict(list)
-            for at, t in seen:
-                if t in missing:
-                    seen_times[t].append(at)
-            for text, count in missing.items():
-                times = seen_times[text][:count]
-                for at in times:
+            for text, seen_copies in copies.items():
+                for at in _unrecorded(seen_copies, stamps.get((name, text), [])):
+                    entry = {"topic": name, "seen_s": round(at - self.t0, 2), "text": text[:120]}
                     if any(a <= at <= (b if b is not None else float("inf")) for a, b in self.outages):
                         outage += 1
+                        fig.lost_in_outages.append(entry)
                     else:
                         other += 1
-                        fig.lost.append({"topic": name, "seen_s": round(at - self.t0, 2), "text": text[:120]})
+                        fig.lost.append(entry)
             fig.per_topic[name] = {"seen": len(seen), "in_bags": sum(in_bags[name].values()),
                                    "missing_in_recorder_outage": outage, "missing_otherwise": other,
                                    "reported_by_recorder": reported[name]}
         return fig
+
+
+#: How a bag copy of a message pairs with a copy the probe received [s]: the probe sees a
+#: message only when it spins, up to PROBE_LAG_S after the recorder got it (it blocks in
+#: wait_for_all_acked while a killed reader holds acknowledgements); the recorder gets it at
+#: most SAME_COPY_S after the probe; a restarted recorder may get it again, up to REDELIVERY_S
+#: later, from the writer's kept history.
+PROBE_LAG_S = 15.0
+SAME_COPY_S = 1.0
+REDELIVERY_S = 30.0
+
+
+def _unrecorded(seen: List[tuple], stamps: List[float]) -> List[float]:
+    """Monotonic times of the copies of one text (``seen``: (wall, monotonic) as the probe
+    received them) that no bag copy (``stamps``: log times, wall clock [s]) accounts for. The
+    same text is often sent several times (hostile documents are drawn with replacement), so
+    counting copies alone cannot tell which one is missing: each probe copy, in time order, takes
+    the nearest free bag copy from PROBE_LAG_S before to SAME_COPY_S after it, then those left the
+    earliest up to REDELIVERY_S after, then any bag copy left the nearest (the count of missing
+    copies is always the count difference)."""
+    free = sorted(stamps)
+    passes = ((PROBE_LAG_S, SAME_COPY_S, "nearest"), (PROBE_LAG_S, REDELIVERY_S, "earliest"),
+              (float("inf"), float("inf"), "nearest"))
+    left = sorted(seen)
+    for before, after, how in passes:
+        still = []
+        for wall, at in left:
+            fit = [r for r in free if wall - before <= r <= wall + after]
+            if fit:
+                free.remove(min(fit, key=lambda r: abs(r - wall)) if how == "nearest" else min(fit))
+            else:
+                still.append((wall, at))
+        left = still
+    return [at for _, at in left]
 
 
 def _reported_losses(path) -> Dict[str, int]:
