@@ -85,7 +85,8 @@ EVAL_RESULT = Topic("/deploy/eval/result", "eval_result", RELIABLE_DEEP, "evalua
                     RECORDER_CATCH_UP)
 PLAN = Topic("/deploy/plan", "plan", LATCHED, "planner -> scheduler, consoles")
 #: The improving front of the running run (plan@2, final false), at a bounded rate.
-PLAN_INTERIM = Topic("/deploy/plan/interim", "plan", LATCHED, "planner -> scheduler, consoles")
+#: Its writer keeps the last 64 for a recorder that rejoins (an outage of two minutes at 2 s).
+PLAN_INTERIM = Topic("/deploy/plan/interim", "plan", LATCHED, "planner -> scheduler, consoles", 64)
 SELECT = Topic("/deploy/select", "select", RELIABLE, "console -> scheduler")
 TIMELINE = Topic("/deploy/timeline", "timeline", LATCHED, "scheduler -> consoles")
 STATUS = Topic("/deploy/status", "status", RELIABLE, "all nodes", RECORDER_CATCH_UP)

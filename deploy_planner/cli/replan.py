@@ -100,6 +100,10 @@ def after_release(manifest, constraints, plan, k: int):
     return new_manifest, new_constraints
 
 
+def _without_finders(plans: list) -> list:
+    return [{k: v for k, v in p.items() if k != "found_by"} for p in plans]
+
+
 def main(args) -> int:
     import msg_adapters
 
@@ -134,7 +138,8 @@ def main(args) -> int:
         with open(args.out, "w", encoding="utf-8") as fh:
             json.dump(doc, fh, indent=1)
     if same_inputs:
-        equal = doc["plans"] == plan_doc["plans"]
+        # plan@1 recordings name no finder (plan@2's found_by): the plans themselves must agree
+        equal = _without_finders(doc["plans"]) == _without_finders(plan_doc["plans"])
         print("front identical to the recorded one" if equal else "front DIFFERS from the recorded one")
         if args.check and not equal:
             return 1

@@ -63,7 +63,8 @@ def test_replay_into_a_live_node_set(nodes, probe):
         return any(d["run_id"] == recorded_plan["run_id"] for d in probe.docs(T.TIMELINE.name))
     probe.spin_until(done, 60, "the replayed run's timeline")
     plan = [d for d in probe.docs(T.PLAN.name) if d["run_id"] == recorded_plan["run_id"]][-1]
-    assert plan["plans"] == recorded_plan["plans"]  # same inputs, same seed: the same front
+    # same inputs, same seed: the same front (plan@2 adds who found each plan; plan@1 did not)
+    assert [{k: v for k, v in p.items() if k != "found_by"} for p in plan["plans"]] == recorded_plan["plans"]
     timeline = [d for d in probe.docs(T.TIMELINE.name) if d["run_id"] == recorded_plan["run_id"]][-1]
     # recorded as timeline@1; timeline@2 adds only the optional request_id (not set on a new plan)
     assert timeline["schema"] == "timeline@2" and "request_id" not in timeline
