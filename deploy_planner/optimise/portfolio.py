@@ -146,6 +146,9 @@ def _n_release(problem, n: int) -> int:
     return int(nr) if nr else n
 
 
+#: Most memory one beam batch's states may take [bytes] (peak 1.03 GB on 48 satellites without it).
+MAX_BATCH_BYTES = 256 * 2 ** 20
+
 #: Random complete routes evaluated to measure the leg rate before the first beam.
 PROBE_ROUTES = 32
 
@@ -276,6 +279,12 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
         return fn
 
     first = settings.beam
+    state_bytes = 8 * max(1, np.asarray(problem.initial_state(), dtype=float).size)
+    # widest beam whose largest batch (width x N children x samples rows, states about 4 times
+    # over in the batch and its copies) stays within MAX_BATCH_BYTES
+    wide0 = settings.wide
+    width_cap = max(2, int(MAX_BATCH_BYTES / (4 * state_bytes * n * max(wide0.leg_samples,
+                                                                         wide0.refine_samples))))
     if budget.wall_s is not None or budget.evaluations is not None:
         rows = _leg_rate(problem, n, k, rng, state) * budget.wall_s * settings.first_share \
             if budget.wall_s is not None else math.inf
@@ -295,7 +304,8 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
                     break
                 continue
             stochastic = (turn // len(settings.optimisers)) % 2 == 1  # deterministic first
-            fn = beam_phase(wide_beam(settings, state["wide"], stochastic),
+            wide = wide_beam(settings, state["wide"], stochastic)
+            fn = beam_phase(dataclasses.replace(wide, width=min(wide.width, width_cap)),
                             "beam-stochastic" if stochastic else "beam-wide")
         elif name == "paco":
             fn = route_fn(paco, settings.paco, "paco")
