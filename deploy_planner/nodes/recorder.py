@@ -34,7 +34,8 @@ its messages will be recorded.
 Each message is written with its DDS reception time as log time and its source
 time as publish time. The writer flushes the open chunk every ``flush_period_s``
 so that a killed recorder loses at most that much (docs/wire_formats.md, "Killed
-recorder").
+recorder"); a message on a console topic (manifest, constraints, select, cancel) is flushed as
+soon as it is written.
 """
 from __future__ import annotations
 
@@ -68,6 +69,12 @@ PENDING_BYTES = 256 * 1024 * 1024
 ID_WINDOW = 64 * 1024
 #: Longest single wait of the reading thread [s] (it re-checks that it should run).
 MAX_WAIT_S = 0.5
+
+
+#: Topics a console publishes once (and no node re-sends): each message is flushed to the file
+#: as soon as it is written, so a killed recorder loses none it had received (the soak lost a
+#: select and a cancel inside the flush period).
+CONSOLE_TOPICS = frozenset(t.name for t in (T.MANIFEST, T.CONSTRAINTS, T.SELECT, T.CANCEL))
 
 
 def reader_qos(topic: T.Topic):
@@ -294,6 +301,8 @@ class RecorderNode(Node):
         topic, data, stamp, source = item
         self._writer.write_serialized(topic, data, stamp, publish_ns=source)
         self.n_written += 1
+        if topic in CONSOLE_TOPICS:  # rare, sent once by a console that then exits: flushed at once
+            self._writer.flush()
 
     def _open(self, manifest_id: str) -> None:
         self.path = Path(self.explicit) if self.explicit else bag_path(manifest_id, directory=self.bag_dir)

@@ -238,3 +238,23 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
         assert json.loads(custom[key]) == {T.STATUS.name: lost}, (key, custom)
     assert custom["messages_lost"] == str(lost)
     assert json.loads(reported["messages_lost_by_topic"]) == {T.STATUS.name: lost}, reported
+
+
+@pytest.mark.timeout(90)
+def test_console_messages_survive_a_kill_inside_the_flush_period(nodes, probe, tmp_path):
+    """The soak lost a select and a cancel published just before a recorder SIGKILL (written,
+    not yet flushed): console topics are flushed as soon as they are written."""
+    bag = tmp_path / "console.mcap"
+    _start(nodes, probe, bag_path=str(bag), flush_period_s=30.0)
+    m, _ = scenario()
+    probe.publish(T.MANIFEST, msg_adapters.encode(m))
+    sel = msg_adapters.encode(msg_adapters.Selection(run_id="r", policy="knee", request_id="s-1"))
+    cancel = msg_adapters.encode(msg_adapters.Cancel(run_id="r", request_id="c-1"))
+    probe.publish(T.SELECT, sel)
+    probe.publish(T.CANCEL, cancel)
+    probe.publish(T.STATUS, _status(1))
+    probe.spin_for(1.0)  # received and written; the 30 s flush period has not passed
+    nodes.kill("recorder")
+    got = [(x.topic, x.text) for x in read_truncated(bag)]
+    assert (T.SELECT.name, sel) in got and (T.CANCEL.name, cancel) in got
+    assert got[0][0] == T.MANIFEST.name
