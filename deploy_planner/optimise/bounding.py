@@ -40,7 +40,8 @@ def bounding(F: np.ndarray, r_perc: float):
     if cand.size and on_front.any():
         P = F[on_front]
         denom = np.maximum(np.abs(P), 1e-300)
-        ratios = (F[cand, None, :] - P[None, :, :]) / denom[None, :, :]
+        with np.errstate(over="ignore"):  # a front objective of 0: the ratio is +inf (no slack)
+            ratios = (F[cand, None, :] - P[None, :, :]) / denom[None, :, :]
         worst = ratios.max(axis=2)          # (n_cand, n_front)
         slack[cand] = worst.min(axis=1)
     keep = on_front | (slack < r_perc)
