@@ -24,7 +24,7 @@ demo: $(STAMP)
 	$(VENV)/bin/deploy-ops demo
 
 test: $(STAMP)
-	$(PY) -m pytest -q test
+	$(PY) -m pytest -q --durations=12 test
 
 validate: $(STAMP)
 	$(PY) -m pytest -q -m validate test --run-validate
