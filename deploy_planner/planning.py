@@ -687,8 +687,9 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
 
 def default_budget(n_satellites: int) -> Budget:
     """The wall budget of a run that sets none (docs/optimisers.md, "Budgets"): 10 s for up to
-    6 satellites, 60 s up to 40 (the seed 000 chapter-5 and GTOC5 cases), 120 s beyond."""
-    return Budget(wall_s=10.0 if n_satellites <= 6 else 60.0 if n_satellites <= 40 else 120.0)
+    6 satellites, 60 s up to 40 (the seed 000 chapter-5 and GTOC5 cases), 110 s beyond (the last
+    batch and building the plans add seconds: 48 satellites took 124 s in all at 120 s)."""
+    return Budget(wall_s=10.0 if n_satellites <= 6 else 60.0 if n_satellites <= 40 else 110.0)
 
 
 def _paco_limits(settings: PacoSettings, model: RouteModel) -> PacoSettings:

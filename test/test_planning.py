@@ -350,7 +350,7 @@ def test_beam_through_planning_names_its_finders():
 def test_auto_is_the_default_and_spends_the_default_budget_unless_given_one():
     man = leo_manifest(4)
     assert planning.default_budget(4).wall_s == 10.0 and planning.default_budget(8).wall_s == 60.0
-    assert planning.default_budget(96).wall_s == 120.0
+    assert planning.default_budget(96).wall_s == 110.0
     cons = Constraints(optimiser={"leg_variables": BEAM_LEGS, "budget": {"evaluations": 3000},
                                   "beam": {"width": 6, "leg_samples": 6, "polish_orders": 1}})
     plans, info = plan(man, cons, seed=0)
