@@ -285,12 +285,17 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     wide0 = settings.wide
     width_cap = max(2, int(MAX_BATCH_BYTES / (4 * state_bytes * n * max(wide0.leg_samples,
                                                                          wide0.refine_samples))))
-    if budget.wall_s is not None or budget.evaluations is not None:
-        rows = _leg_rate(problem, n, k, rng, state) * budget.wall_s * settings.first_share \
-            if budget.wall_s is not None else math.inf
-        if budget.evaluations is not None:
-            rows = min(rows, settings.first_share * budget.evaluations)
-        first = fit_beam(first, n, _n_release(problem, n), rows)
+    rows = math.inf
+    if budget.wall_s is not None:
+        leg_rate = _leg_rate(problem, n, k, rng, state)
+        rows = leg_rate * budget.wall_s * settings.first_share
+        # and whose one batch lasts at most a quarter of a turn's slice (a budget overshoots
+        # by at most the batch under way: 96 low-thrust satellites once overshot by 20 s)
+        per_batch = 0.25 * settings.share * budget.wall_s * leg_rate
+        width_cap = max(2, min(width_cap, int(per_batch / (n * max(wide0.leg_samples, wide0.refine_samples)))))
+    if budget.evaluations is not None:
+        rows = min(rows, settings.first_share * budget.evaluations)
+    first = fit_beam(first, n, _n_release(problem, n), rows)
     run_phase("beam", settings.first_share, beam_phase(first, "beam"))
     turn = 0
     while not state["stop"] and settings.optimisers:

@@ -145,8 +145,10 @@ def test_walker_hand_route_feasible():
 
 _CHILD = """
 import json, resource, sys, time
-from deploy_planner.planning import load_scenario, plan
+from deploy_planner.planning import load_scenario, operational, plan
 man, cons = load_scenario(sys.argv[1])
+if sys.argv[3:] == ["operational"]:
+    cons = operational(cons)
 t0 = time.perf_counter()
 plans, info = plan(man, cons, seed=int(sys.argv[2]))
 wall = time.perf_counter() - t0
@@ -159,12 +161,15 @@ print(json.dumps({"wall_s": wall, "front": len(plans), "feasible": len(feas),
 
 
 @pytest.mark.validate
+@pytest.mark.parametrize("mode", ["seed", "operational"])
 @pytest.mark.parametrize("path", [SSO, WALKER], ids=["rideshare48_sso", "walker96"])
-def test_rideshare_plans_feasible_within_budget(path):
-    out = subprocess.run([sys.executable, "-c", _CHILD, str(path), "0"], cwd=str(ROOT),
+def test_rideshare_plans_feasible_within_budget(path, mode):
+    """The scenario's own settings, and the default portfolio at the default budget (110 s
+    beyond 40 satellites): a feasible front within 120 s of wall time in under 1 GB."""
+    out = subprocess.run([sys.executable, "-c", _CHILD, str(path), "0", mode], cwd=str(ROOT),
                          capture_output=True, text=True, check=True, timeout=600)
     res = json.loads(out.stdout.strip().splitlines()[-1])
-    print(json.dumps({"scenario": path.stem, **res}))
+    print(json.dumps({"scenario": path.stem, "mode": mode, **res}))
     assert res["feasible"] >= 1
     assert res["wall_s"] <= 120.0
     assert res["peak_rss_mb"] < 1024.0
