@@ -42,6 +42,7 @@ Run (from the project root)::
 """
 import argparse
 import dataclasses
+import json
 import os
 import subprocess
 import sys
@@ -266,13 +267,9 @@ def hv_run(man, cons, model, algo: str, wall: float, period: float):
     return curve, curve[-1][1], t, n
 
 
-def bench_hv_time(wall: float, period: float, out_dir: Path) -> int:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def bench_hv_time(wall: float, period: float, out_dir: Path, json_path=None) -> int:
     print(f"hypervolume against wall time, {wall:g} s a run; {load()}", flush=True)
-    table = []
+    table, dump = [], {}
     for name, fname in HV_CASES.items():
         man, cons = load_scenario(SCEN / fname)
         model = warm(man, cons)
@@ -281,30 +278,51 @@ def bench_hv_time(wall: float, period: float, out_dir: Path) -> int:
             curve, final, t, n = hv_run(man, cons, model, algo, wall, period)
             runs[algo] = (curve, final, t, n)
             print(f"  {name} {algo}: {t:.1f} s, {n} run(s), {len(curve)} front copies, "
-                  f"{len(final)} feasible at the end", flush=True)
+                  f"{len(final)} feasible points at the end (restarts: all of them)", flush=True)
         ref = reference(*[r[1] for r in runs.values()])
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        curves = {}
         for algo, (curve, final, t, n) in runs.items():
-            ts = [c[0] for c in curve]
-            hs = [hv(c[1], ref) for c in curve]
-            ax.step(ts, hs, where="post", label=algo, marker="." if algo == "beam" else None)
-            table.append((name, algo, t, n, len(final), hv(final, ref), ref))
-        ax.set_xlabel("wall time [s]")
-        ax.set_ylabel(f"hypervolume at ({ref[0]:.4g} kg, {ref[1]:.4g} d) [kg d]")
-        ax.set_title(f"{fname}: feasible front, {load()}", fontsize=8)
-        ax.grid(True, alpha=0.3)
-        ax.legend()
-        fig.tight_layout()
+            curves[algo] = ([c[0] for c in curve], [hv(c[1], ref) for c in curve])
+            nd = len(non_dominated(final)) if len(final) else 0
+            table.append((name, algo, t, n, nd, hv(final, ref), ref))
+        dump[name] = {"scenario": fname, "ref": list(map(float, ref)), "load": load(),
+                      "curves": {a: {"t": c[0], "hv": c[1]} for a, c in curves.items()}}
         path = out_dir / f"optimiser_hv_{name}.png"
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
+        plot_curves(curves, ref, f"{fname}: feasible front, wall budget {wall:g} s, {load()}", path)
         print(f"  wrote {path}; {load()}", flush=True)
     print(f"\n{load()}\n")
-    print("| case | optimiser | wall [s] | runs | feasible points | final HV | reference (kg, d) |")
+    print("| case | optimiser | wall [s] | runs | feasible non-dominated points | final HV | reference (kg, d) |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for name, algo, t, n, f, h, ref in table:
         print(f"| {name} | {algo} | {t:.1f} | {n} | {f} | {h:.6g} | ({ref[0]:.4g}, {ref[1]:.4g}) |")
+    if json_path:
+        Path(json_path).write_text(json.dumps(dump, indent=1))
     return 0
+
+
+def plot_curves(curves: dict, ref, title: str, path: Path) -> None:
+    """Step curves of hypervolume against wall time: the whole range (left) and the top of it
+    (right: from 0.8 x the smallest final hypervolume)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    finals = [c[1][-1] for c in curves.values() if c[1]]
+    for k, ax in enumerate(axes):
+        for algo, (ts, hs) in curves.items():
+            ax.step(ts, hs, where="post", label=algo, marker="." if algo in ("beam", "paco") else None)
+        ax.set_xlabel("wall time [s]")
+        ax.grid(True, alpha=0.3)
+        if k == 1 and finals:
+            ax.set_ylim(0.8 * min(finals), 1.02 * max(max(c[1]) for c in curves.values() if c[1]))
+            ax.set_title("top of the range", fontsize=9)
+    axes[0].set_ylabel(f"hypervolume at ({ref[0]:.4g} kg, {ref[1]:.4g} d) [kg d]")
+    axes[0].legend()
+    fig.suptitle(title, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
 
 
 # -- other case studies -------------------------------------------------------------------------
@@ -356,11 +374,12 @@ def main(argv=None) -> int:
     ap.add_argument("--wall", type=float, default=15.0, help="--hv-time: wall budget of a run [s]")
     ap.add_argument("--period", type=float, default=0.25, help="--hv-time: shortest interval between front copies [s]")
     ap.add_argument("--out", default=str(ROOT / "docs"), help="--hv-time: folder of the plots")
+    ap.add_argument("--json", default=None, help="--hv-time: also write the curves to this file")
     ap.add_argument("--cases", nargs="*", default=None,
                     help="seed settings against the default on these scenarios (none given: all of OTHER_CASES)")
     a = ap.parse_args(argv)
     if a.hv_time:
-        return bench_hv_time(a.wall, a.period, Path(a.out))
+        return bench_hv_time(a.wall, a.period, Path(a.out), a.json)
     if a.cases is not None:
         return bench_cases(a.cases or OTHER_CASES, a.budget if "--budget" in (argv or sys.argv) else 0)
     return bench_default(a.budget, a.scaling)
