@@ -149,7 +149,7 @@ def _n_release(problem, n: int) -> int:
 #: Most memory one beam batch's states may take [bytes] (peak 1.03 GB on 48 satellites without it).
 MAX_BATCH_BYTES = 256 * 2 ** 20
 
-#: Random complete routes evaluated to measure the leg rate before the first beam.
+#: Random complete routes of the first probe that measures the leg rate before the first beam.
 PROBE_ROUTES = 32
 
 
@@ -160,15 +160,29 @@ def _leg_rate(problem, n: int, k: int, rng, state) -> float:
 
     from ._common import Variables
 
-    orders = np.argsort(rng.random((PROBE_ROUTES, n)), axis=1)
     lo, hi = np.asarray(problem.leg_lower, float), np.asarray(problem.leg_upper, float)
     integer = np.asarray(getattr(problem, "leg_integer", np.zeros(k, bool)), bool)
-    legs = Variables(np.tile(lo, n), np.tile(hi, n), np.tile(integer, n)).sample(rng, PROBE_ROUTES) \
-        if k else np.zeros((PROBE_ROUTES, 0))
-    t0 = time.perf_counter()
-    problem.evaluate_partial(problem.initial_state(), orders, legs)
-    state["offset"] += PROBE_ROUTES
-    return PROBE_ROUTES * n / max(time.perf_counter() - t0, 1e-6)
+    rate, m = 0.0, PROBE_ROUTES
+    for _ in range(2):  # a second, 8 times larger probe when the first was quick (small batches
+        orders = np.argsort(rng.random((m, n)), axis=1)  # are overhead: GTOC5 measured 3.6x low)
+        legs = Variables(np.tile(lo, n), np.tile(hi, n), np.tile(integer, n)).sample(rng, m) \
+            if k else np.zeros((m, 0))
+        t0 = time.perf_counter()
+        problem.evaluate_partial(problem.initial_state(), orders, legs)
+        wall = max(time.perf_counter() - t0, 1e-6)
+        state["offset"] += m
+        rate = max(rate, m * n / wall)
+        if wall > 0.05:
+            break
+        m *= 8
+    return rate
+
+
+def _update_rate(state: dict, phase: dict) -> None:
+    """The leg rate measured by a beam phase (its rows are legs, in large batches: a truer
+    figure than the small probe's) replaces the estimate when it is higher."""
+    if phase["wall_s"] > 0.05 and phase["evaluations"]:
+        state["leg_rate"] = max(state.get("leg_rate", 0.0), phase["evaluations"] / phase["wall_s"])
 
 
 def fit_beam(s: BeamSettings, n: int, n_release: int, max_rows: float) -> BeamSettings:
@@ -241,10 +255,12 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
 
         guard = BudgetGuard(slice_of(share), relay)
         orders, legs, F, labels, n_eval = fn(guard)
+        phase_best = float(np.min(F[:, 0])) if len(F) else math.inf
         archive.add(orders, legs, F, labels)
         state["offset"] += n_eval
         phases.append({"phase": name, "evaluations": int(n_eval), "wall_s": round(guard.elapsed_s(), 3),
-                       "ended_by": guard.stopped_by or "done", "archive": len(archive.found_by)})
+                       "ended_by": guard.stopped_by or "done", "archive": len(archive.found_by),
+                       "best_f0": phase_best})
         if outer.spent(state["offset"]) is not None and outer.stopped_by is None:
             outer.stopped_by = outer.spent(state["offset"])
             state["stop"] = True
@@ -283,20 +299,27 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     # widest beam whose largest batch (width x N children x samples rows, states about 4 times
     # over in the batch and its copies) stays within MAX_BATCH_BYTES
     wide0 = settings.wide
-    width_cap = max(2, int(MAX_BATCH_BYTES / (4 * state_bytes * n * max(wide0.leg_samples,
-                                                                         wide0.refine_samples))))
+    per_width = n * max(wide0.leg_samples, wide0.refine_samples)  # rows of one batch per unit width
+    memory_cap = max(2, int(MAX_BATCH_BYTES / (4 * state_bytes * per_width)))
+
+    def width_cap() -> int:
+        """The memory cap, and (with a wall budget) the width whose one batch lasts at most a
+        quarter of a turn's slice at the leg rate measured so far (a budget overshoots by at
+        most the batch under way: 96 low-thrust satellites once overshot by 20 s)."""
+        if budget.wall_s is None:
+            return memory_cap
+        per_batch = 0.25 * 2 * settings.share * budget.wall_s * state["leg_rate"]
+        return max(2, min(memory_cap, int(per_batch / per_width)))
+
     rows = math.inf
     if budget.wall_s is not None:
-        leg_rate = _leg_rate(problem, n, k, rng, state)
-        rows = leg_rate * budget.wall_s * settings.first_share
-        # and whose one batch lasts at most a quarter of a turn's slice (a budget overshoots
-        # by at most the batch under way: 96 low-thrust satellites once overshot by 20 s)
-        per_batch = 0.25 * settings.share * budget.wall_s * leg_rate
-        width_cap = max(2, min(width_cap, int(per_batch / (n * max(wide0.leg_samples, wide0.refine_samples)))))
+        state["leg_rate"] = _leg_rate(problem, n, k, rng, state)
+        rows = state["leg_rate"] * budget.wall_s * settings.first_share
     if budget.evaluations is not None:
         rows = min(rows, settings.first_share * budget.evaluations)
     first = fit_beam(first, n, _n_release(problem, n), rows)
     run_phase("beam", settings.first_share, beam_phase(first, "beam"))
+    _update_rate(state, phases[-1])
     turn = 0
     while not state["stop"] and settings.optimisers:
         name = settings.optimisers[turn % len(settings.optimisers)]
@@ -310,15 +333,17 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
                 continue
             stochastic = (turn // len(settings.optimisers)) % 2 == 1  # deterministic first
             wide = wide_beam(settings, state["wide"], stochastic)
-            fn = beam_phase(dataclasses.replace(wide, width=min(wide.width, width_cap)),
+            fn = beam_phase(dataclasses.replace(wide, width=min(wide.width, width_cap())),
                             "beam-stochastic" if stochastic else "beam-wide")
         elif name == "paco":
             fn = route_fn(paco, settings.paco, "paco")
         else:
             fn = route_fn(branch_and_bound, settings.hybrid, "hybrid")
-        run_phase(name, settings.share, fn)
+        # a wide beam gets two slices: its quality grows with its width (GTOC5)
+        run_phase(name, settings.share * (2 if name == "beam-stochastic" else 1), fn)
         if name == "beam-stochastic":  # size the next wide beam by how this one fared
-            last, slice_s = phases[-1], (budget.wall_s or math.inf) * settings.share
+            last, slice_s = phases[-1], (budget.wall_s or math.inf) * settings.share * 2
+            _update_rate(state, last)
             if last["ended_by"] != "done":
                 state["wide"] -= 1
             elif last["wall_s"] < 0.4 * slice_s and state["wide"] < 4:
