@@ -76,7 +76,7 @@ def test_section_values(section, key, value, path, words):
 
 
 @pytest.mark.parametrize("key, value, path, words", [
-    ("algorithm", "annealing", "$.optimiser.algorithm", "must be one of mopso, hybrid, paco"),
+    ("algorithm", "annealing", "$.optimiser.algorithm", "must be one of auto, mopso, hybrid, paco, beam"),
     ("seed", -1, "$.optimiser.seed", "must be an integer from 0"),
     ("seed", 1.5, "$.optimiser.seed", "must be an integer"),
     ("workers", 0, "$.optimiser.workers", "integer from 1 to 256"),
