@@ -41,6 +41,9 @@ WAIT_ENV = "DEPLOY_OPS_WAIT_RECORDER_S"
 DEFAULT_WAIT_S = 30.0
 #: How long to wait for the first report of a supervisor the graph shows (it reports once a second) [s].
 SUPERVISOR_REPORT_S = 2.5
+#: How long the node set may be in the graph without a supervisor before a console decides
+#: that none runs (the supervisor's node name can be discovered later than the others') [s].
+NO_SUPERVISOR_S = 1.0
 #: Before saying on stderr what it waits for, a console waits this long quietly (one recorder
 #: report period and a half: the usual wait for a report newer than the console's writer) [s].
 QUIET_S = 1.5
@@ -124,6 +127,23 @@ class RecorderGate:
     def supervisor_in_graph(self) -> bool:
         return any(name == SUPERVISOR_NODE for name, _ in self.node.get_node_names_and_namespaces())
 
+    def node_set_in_graph(self) -> bool:
+        """Whether the graph shows a node of the node set (planner, scheduler, an evaluator)."""
+        return any(name in ("planner", "scheduler") or name.startswith("evaluator")
+                   for name, _ in self.node.get_node_names_and_namespaces())
+
+    def _probe_done(self, start: float) -> bool:
+        """Whether to stop looking for a supervisor's report: one arrived; or the graph shows
+        node-set nodes but, after NO_SUPERVISOR_S, no supervisor. While the graph shows a
+        supervisor, or nothing yet, the probe goes on (to SUPERVISOR_REPORT_S): under load the
+        supervisor's node name once came later than 0.3 s, the console decided that none ran,
+        published at once while the recorder was being restarted, and its select was in no bag."""
+        if self.supervisor_at is not None:
+            return True
+        if self.supervisor_in_graph():
+            return False
+        return self.node_set_in_graph() and time.monotonic() - start > NO_SUPERVISOR_S
+
     def expected(self, topic: T.Topic) -> Tuple[bool, str]:
         return expectation(self.supervisor_row, self.supervisor_at is not None, self.recorder_reads(topic))
 
@@ -162,9 +182,7 @@ class RecorderGate:
         if self.supervisor_at is None and not self._probed:
             # a supervisor the graph shows reports within a second; discovery may still be running
             self._probed = True
-            spin_until(lambda: self.supervisor_at is not None or (
-                time.monotonic() - start > 0.3 and not self.supervisor_in_graph()),
-                min(SUPERVISOR_REPORT_S, limit_s))
+            spin_until(lambda: self._probe_done(start), min(SUPERVISOR_REPORT_S, limit_s))
         reasons = {t.name: self.expected(t) for t, _ in pubs}
         if not any(e for e, _ in reasons.values()):
             for text in sorted({r for e, r in reasons.values() if r and "reports the recorder" in r}):
