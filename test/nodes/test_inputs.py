@@ -152,11 +152,13 @@ def fuzzed(n, seed=20261213):
 
 
 @pytest.mark.timeout(600)
-def test_ten_thousand_fuzzed_documents_each_get_one_error(nodes, probe):
-    """10,000 fuzzed inputs through the live planner: one error@1 each, naming the field the
-    adapters name, and the planner still plans a valid manifest afterwards."""
+@pytest.mark.parametrize("n_docs", [2_000, pytest.param(10_000, marks=pytest.mark.validate)])
+def test_fuzzed_documents_each_get_one_error(nodes, probe, n_docs):
+    """Fuzzed inputs through the live planner (2,000 in make test, 10,000 in make validate): one
+    error@1 each, naming the field the adapters name, and the planner still plans a valid
+    manifest afterwards."""
     _start_planner(nodes, probe, remote_evaluation=False)
-    cases = fuzzed(10_000)
+    cases = fuzzed(n_docs)
     for k, (topic, text, _) in enumerate(cases):
         # at most 250 unanswered (the planner's input queues hold 1000): a test of answers,
         # not of throughput
@@ -200,7 +202,9 @@ def test_burst_of_manifests_cancel_running(nodes, probe):
 
 
 @pytest.mark.timeout(900)
-def test_burst_of_1000_manifests_queue_policy(nodes, probe):
-    """1000 manifests back to back, queue policy: every one planned, none lost (about 2 min)."""
-    states = _burst(nodes, probe, 1000, "queue")
+@pytest.mark.parametrize("n_manifests", [250, pytest.param(1000, marks=pytest.mark.validate)])
+def test_burst_of_manifests_queue_policy(nodes, probe, n_manifests):
+    """Manifests back to back, queue policy (250 in make test, 1000 in make validate: about
+    2 min): every one planned, none lost."""
+    states = _burst(nodes, probe, n_manifests, "queue")
     assert set(states.values()) == {"finished"}
