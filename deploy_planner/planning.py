@@ -565,19 +565,31 @@ class _InterimFronts:
 
 
 def _front_plans(model: RouteModel, orders, legs):
-    """(plans sorted by propellant, orders, legs) of the non-dominated distinct datable routes."""
+    """(plans sorted by propellant, orders, legs) of the non-dominated distinct datable routes
+    (one evaluation, with records)."""
     from .routing.pareto import non_dominated
 
     orders, legs = _unique_routes(model, orders, legs)
     orders, legs, _ = _datable_routes(model, orders, legs)
     if not len(orders):
         return [], orders, legs
-    S, _ = model.advance(model.initial_state(), orders, legs)
+    plans, S = build_plans_and_states(model, orders, legs)
     keep = non_dominated(model.objectives(S))
-    orders, legs = orders[keep], legs[keep]
-    plans, _ = build_plans_and_states(model, orders, legs)
-    idx = sorted(range(len(plans)), key=lambda q: (plans[q].propellant, plans[q].duration))
+    idx = sorted(keep, key=lambda q: (plans[q].propellant, plans[q].duration))
     return [plans[q] for q in idx], orders[idx], legs[idx]
+
+
+def _front_routes(model: RouteModel, orders, legs):
+    """(orders, legs) of the non-dominated distinct datable routes (one evaluation, no plans)."""
+    from .routing.pareto import non_dominated
+
+    orders, legs = _unique_routes(model, orders, legs)
+    if not len(orders):
+        return orders, legs
+    S, _ = model.advance(model.initial_state(), orders, legs)
+    ok = np.flatnonzero(_datable(model, S))
+    keep = ok[non_dominated(model.objectives(S[ok]))]
+    return orders[keep], legs[keep]
 
 
 def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: int = 0,
@@ -661,7 +673,7 @@ def plan(manifest: Manifest, constraints: Optional[Constraints] = None, seed: in
         orders = np.asarray(orders, np.int64).reshape(-1, model.N)
         legs = np.asarray(legs, float).reshape(orders.shape[0], model.N * model.k)
         orders, legs = np.vstack([orders, fronts.orders]), np.vstack([legs, fronts.legs])
-        orders, legs = _front_plans(model, orders, legs)[1:]
+        orders, legs = _front_routes(model, orders, legs)
     wall = time.perf_counter() - t0
     orders, legs = _unique_routes(model, orders, legs)
     n_undatable = 0
@@ -705,6 +717,7 @@ def _paco_limits(settings: PacoSettings, model: RouteModel) -> PacoSettings:
 
 
 def _route_key(model: RouteModel, order, legs) -> tuple:
+    """A route's identity: the satellites it releases, in order, and their leg variables."""
     n, k = model.n_release, model.k
     return tuple(int(x) for x in order[:n]), tuple(np.round(np.asarray(legs, float)[:n * k], 12))
 
@@ -727,10 +740,9 @@ def _unique_routes(model: RouteModel, orders, legs):
     variables (with n of N, orders that differ only after the n-th satellite are one route)."""
     orders = np.asarray(orders, dtype=np.int64).reshape(-1, model.N)
     legs = np.asarray(legs, dtype=float).reshape(orders.shape[0], model.N * model.k)
-    n, k = model.n_release, model.k
     seen, keep = set(), []
     for q in range(orders.shape[0]):
-        key = (tuple(orders[q, :n]), tuple(np.round(legs[q, :n * k], 12)))
+        key = _route_key(model, orders[q], legs[q])
         if key not in seen:
             seen.add(key)
             keep.append(q)
@@ -744,11 +756,16 @@ def _datable_routes(model: RouteModel, orders, legs):
     if not len(orders):
         return orders, legs, 0
     S, _ = model.advance(model.initial_state(), orders, legs)
-    end = model.jd0 + model.totals(S)[:, 1]
-    keep = np.isfinite(end) & (end <= _LAST_JD)
+    keep = _datable(model, S)
     if keep.all():
         return orders, legs, 0
     return orders[keep], legs[keep], int((~keep).sum())
+
+
+def _datable(model: RouteModel, S: np.ndarray) -> np.ndarray:
+    """Mask of the end states whose mission ends by year 9999 (their epochs can be written)."""
+    end = model.jd0 + model.totals(S)[:, 1]
+    return np.isfinite(end) & (end <= _LAST_JD)
 
 
 def _archive_rows(arch, res):

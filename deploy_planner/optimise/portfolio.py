@@ -33,7 +33,7 @@ import numpy as np
 from deploy_planner.routing.pareto import non_dominated
 
 from ._common import Callback, Progress, RouteResult, as_rng, child_rng
-from .beam import BeamSettings, beam_search
+from .beam import BeamSettings, _n_release, beam_search
 from .branch_and_bound import BranchAndBoundSettings, branch_and_bound
 from .budget import Budget, BudgetGuard
 from .encoding import BlockEncoding
@@ -139,13 +139,6 @@ def wide_beam(settings: PortfolioSettings, level: int, stochastic: bool) -> Beam
     return dataclasses.replace(w, width=width, stochastic=stochastic)
 
 
-def _n_release(problem, n: int) -> int:
-    """Satellites a route releases (the problem's, or its route model's, n_release; else N)."""
-    model = getattr(problem, "model", None)
-    nr = getattr(problem, "n_release", None) or getattr(model, "n_release", None)
-    return int(nr) if nr else n
-
-
 #: Most memory one beam batch's states may take [bytes] (peak 1.03 GB on 48 satellites without it).
 MAX_BATCH_BYTES = 256 * 2 ** 20
 
@@ -236,9 +229,7 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
             current = p.front
 
             def merged():
-                if current is not None and name == "mopso":
-                    return archive.snapshot()  # MOPSO's front is over its own variables
-                if current is None:
+                if current is None or name == "mopso":  # MOPSO's front is over its own variables
                     return archive.snapshot()
                 o, lv, F = current()
                 tmp = _Archive(n, k)
