@@ -171,6 +171,7 @@ def _settings(algo: str, opt: dict):
             paco=_settings("paco", opt) if "paco" in opt else base.paco,
             hybrid=_settings("hybrid", opt) if "hybrid" in opt else base.hybrid,
             first_share=float(a.get("first_share", base.first_share)), share=float(a.get("share", base.share)),
+            final_share=float(a.get("final_share", base.final_share)),
             max_width_factor=int(a.get("max_width_factor", base.max_width_factor)),
             optimisers=tuple(a.get("optimisers", base.optimisers)))
     if algo == "beam":
@@ -255,6 +256,7 @@ OPTIMISER_RULES = ("obj", {
     "mopso": _MOPSO,
     "beam": _BEAM,
     "auto": ("obj", {"first_share": ("num", 0.0, 1.0, True), "share": ("num", 0.0, 1.0, True),
+                     "final_share": ("num", 0.0, 0.9, False),
                      "max_width_factor": _int(1, 1024),
                      "optimisers": ("list", ("enum", TURNS), 0, len(TURNS))}),
     "hybrid": ("obj", {

@@ -355,8 +355,8 @@ def test_auto_is_the_default_and_spends_the_default_budget_unless_given_one():
                                   "beam": {"width": 6, "leg_samples": 6, "polish_orders": 1}})
     plans, info = plan(man, cons, seed=0)
     assert info.algorithm == "auto" and info.stopped_by == "evaluations" and 3000 <= info.n_evaluations
-    assert plans and all(p.found_by in ("beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid")
-                         for p in plans)
+    assert plans and all(p.found_by in ("beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco",
+                                        "hybrid", "local", "probe") for p in plans)
     assert_consistent(plans, man)
     algo, settings = optimiser_settings({})
     assert algo == "auto" and settings.optimisers == ("mopso", "beam-stochastic", "paco", "hybrid")
@@ -376,6 +376,9 @@ def test_auto_with_one_objective_leaves_paco_out():
     ({"auto": {"optimisers": ["mopso", "sa"]}}, "optimiser.auto.optimisers[1]",
      "must be one of mopso, beam-stochastic, paco, hybrid; got 'sa'"),
     ({"algorithm": "beam", "beam": {"width": 10000, "leg_samples": 10000}}, "optimiser.beam", None),
+    ({"auto": {"final_share": 0.95}}, "optimiser.auto.final_share", "must be a number >= 0 and <= 0.9, got 0.95"),
+    ({"auto": {"first_share": 0.8, "final_share": 0.3}}, "optimiser.auto",
+     "final_share must be in [0, 1) and first_share + final_share <= 1"),
 ])
 def test_beam_and_auto_settings_are_checked(opt, field, words):
     with pytest.raises(ModelError) as err:

@@ -12,11 +12,17 @@ budget (:class:`~.budget.Budget`: wall seconds and/or evaluations):
    of its slice and halves after one its slice cut short (none any more once the narrowest was
    cut: evaluations too dear for it, e.g. low-thrust legs in a 10 s budget); :func:`~.paco.paco`; the :func:`~.branch_and_bound.branch_and_bound`
    hybrid (each ``share`` of the budget; an optimiser that ends before its slice hands over
-   early; ``optimisers`` names the ones taking part).
+   early; ``optimisers`` names the ones taking part), until only ``final_share`` of the budget
+   is left;
+3. :func:`~.local_search.local_search` of the archive with all that is left (when it converges
+   with more than a turn and the reserve left, the turns go on and a new local search follows).
+
+With a wall budget, the random routes of the probe that measures the leg rate enter the archive
+first (``"probe"``), so that progress carries a front from the first beam's first level on.
 
 Every phase's front enters the archive, which keeps the non-dominated routes with the name of
 the phase that found each (``extra["found_by"]``: ``"beam"``, ``"mopso"``, ``"beam-wide"``, ``"beam-stochastic"``,
-``"paco"``, ``"hybrid"``, ``"polish"`` for the beam's polished legs). Progress is reported with
+``"paco"``, ``"hybrid"``, ``"polish"`` for the beam's polished legs, ``"local"``, ``"probe"``). Progress is reported with
 the cumulative evaluation count, the stage ``"auto/<phase>"`` and ``front`` the merged archive,
 so a :class:`~.budget.BudgetGuard` around ``callback`` bounds the whole run; a False from the
 callback ends the run with the archive so far.
@@ -37,6 +43,7 @@ from .beam import BeamSettings, _n_release, beam_search
 from .branch_and_bound import BranchAndBoundSettings, branch_and_bound
 from .budget import Budget, BudgetGuard
 from .encoding import BlockEncoding
+from .local_search import LocalSearchSettings, local_search
 from .mopso import MopsoSettings, mopso
 from .paco import PacoSettings, paco
 from .problem import RouteProblem, leg_count
@@ -71,8 +78,11 @@ class PortfolioSettings:
             to turn, see the module docstring).
         mopso, paco, hybrid: the settings of those turns (their generation counts are upper
             bounds: a turn ends with its slice of the budget).
+        local: the local search of the last phase.
         first_share: fraction of the budget for the first beam (0, 1].
         share: fraction of the budget for each later turn (0, 1].
+        final_share: fraction of the budget kept for the last phase, the local search of the
+            archive [0, 1) (0: none).
         max_width_factor: largest multiple of ``wide.width`` a wide turn uses (>= 1).
         optimisers: the turns taken, in this order (a subset of :data:`TURNS`).
     """
@@ -82,14 +92,18 @@ class PortfolioSettings:
     mopso: MopsoSettings = field(default_factory=_long_mopso)
     paco: PacoSettings = field(default_factory=_long_paco)
     hybrid: BranchAndBoundSettings = field(default_factory=BranchAndBoundSettings)
+    local: LocalSearchSettings = field(default_factory=LocalSearchSettings)
     first_share: float = 0.4
     share: float = 0.15
+    final_share: float = 0.15
     max_width_factor: int = 8
     optimisers: Tuple[str, ...] = TURNS
 
     def __post_init__(self):
         if not (0.0 < self.first_share <= 1.0 and 0.0 < self.share <= 1.0):
             raise ValueError("first_share and share must be in (0, 1]")
+        if not (0.0 <= self.final_share < 1.0 and self.first_share + self.final_share <= 1.0):
+            raise ValueError("final_share must be in [0, 1) and first_share + final_share <= 1")
         if self.max_width_factor < 1:
             raise ValueError("max_width_factor must be >= 1")
         unknown = [o for o in self.optimisers if o not in TURNS]
@@ -146,9 +160,10 @@ MAX_BATCH_BYTES = 256 * 2 ** 20
 PROBE_ROUTES = 32
 
 
-def _leg_rate(problem, n: int, k: int, rng, state) -> float:
+def _leg_rate(problem, n: int, k: int, rng, state, archive: "_Archive") -> float:
     """Legs evaluated per second, from one batch of PROBE_ROUTES random complete routes (its
-    evaluations are counted, its routes not kept)."""
+    evaluations are counted; its routes enter the archive as ``"probe"``, so that an interim
+    front exists from the first beam's first level on)."""
     import time
 
     from ._common import Variables
@@ -161,9 +176,10 @@ def _leg_rate(problem, n: int, k: int, rng, state) -> float:
         legs = Variables(np.tile(lo, n), np.tile(hi, n), np.tile(integer, n)).sample(rng, m) \
             if k else np.zeros((m, 0))
         t0 = time.perf_counter()
-        problem.evaluate_partial(problem.initial_state(), orders, legs)
+        F = problem.evaluate_partial(problem.initial_state(), orders, legs)[0]
         wall = max(time.perf_counter() - t0, 1e-6)
         state["offset"] += m
+        archive.add(orders, legs, F, ["probe"] * m)
         rate = max(rate, m * n / wall)
         if wall > 0.05:
             break
@@ -215,11 +231,19 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     outer = BudgetGuard(budget, callback)
     history: List[Progress] = []
     phases: list = []
-    state = {"offset": 0, "stop": False, "wide": 1}  # wide: the next wide beam's level
+    # wide: the next wide beam's level; reserve: the share of the budget kept for the local search
+    state: dict = {"offset": 0, "stop": False, "wide": 1, "reserve": settings.final_share}
+
+    def left() -> Tuple[Optional[float], Optional[int]]:
+        """Wall seconds and evaluations left before the reserve (None: no such limit)."""
+        r = state["reserve"]
+        wall = None if budget.wall_s is None else outer.remaining_s() - r * budget.wall_s
+        evals = None if budget.evaluations is None else \
+            budget.evaluations - state["offset"] - int(r * budget.evaluations)
+        return wall, evals
 
     def slice_of(share: float) -> Budget:
-        left_wall = outer.remaining_s()
-        left_eval = None if budget.evaluations is None else budget.evaluations - state["offset"]
+        left_wall, left_eval = left()
         wall = None if budget.wall_s is None else min(left_wall, share * budget.wall_s)
         evals = None if budget.evaluations is None else max(1, min(left_eval, int(share * budget.evaluations)))
         return Budget(wall_s=max(wall, 1e-3) if wall is not None else None, evaluations=evals)
@@ -285,6 +309,12 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
             return res.orders, res.leg_vars, res.F, [label] * len(res.F), res.n_evaluations
         return fn
 
+    def local_fn(cb):
+        o, lv, F = archive.snapshot()
+        res = local_search(problem, o, lv, F, settings.local, seed=child_rng(rng), callback=cb,
+                           n_release=_n_release(problem, n))
+        return res.orders, res.leg_vars, res.F, ["local"] * len(res.F), res.n_evaluations
+
     first = settings.beam
     state_bytes = 8 * max(1, np.asarray(problem.initial_state(), dtype=float).size)
     # widest beam whose largest batch (width x N children x samples rows, states about 4 times
@@ -304,7 +334,7 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
 
     rows = math.inf
     if budget.wall_s is not None:
-        state["leg_rate"] = _leg_rate(problem, n, k, rng, state)
+        state["leg_rate"] = _leg_rate(problem, n, k, rng, state, archive)
         rows = state["leg_rate"] * budget.wall_s * settings.first_share
     if budget.evaluations is not None:
         rows = min(rows, settings.first_share * budget.evaluations)
@@ -312,7 +342,28 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     run_phase("beam", settings.first_share, beam_phase(first, "beam"))
     _update_rate(state, phases[-1])
     turn = 0
-    while not state["stop"] and settings.optimisers:
+    local_now = False  # the turns reached the reserve: local searches until the budget ends
+    while not state["stop"]:
+        wall_left, evals_left = left()
+        if not local_now and ((wall_left is not None and wall_left <= 0.01 * budget.wall_s) or
+                              (evals_left is not None and evals_left <= 0) or not settings.optimisers):
+            if not settings.final_share or not len(archive.found_by):
+                break
+            local_now = True
+        if local_now:
+            state["reserve"] = 0.0  # the local search gets all that is left
+            run_phase("local", 1.0, local_fn)
+            last = phases[-1]
+            if last["ended_by"] != "done" or not last["evaluations"]:
+                break
+            # it converged: another turn first when more than a turn and a reserve are left,
+            # else a new local search (every route's step starts again at its largest)
+            wall_left, evals_left = left()
+            more = settings.share + settings.final_share
+            if settings.optimisers and (wall_left is None or wall_left > more * budget.wall_s) and \
+                    (evals_left is None or evals_left > more * budget.evaluations):
+                local_now, state["reserve"] = False, settings.final_share
+            continue
         name = settings.optimisers[turn % len(settings.optimisers)]
         if name == "mopso":
             fn = mopso_fn

@@ -89,6 +89,6 @@ def test_the_default_portfolio_runs_through_the_evaluator_nodes(nodes, probe):
     probe.spin_until(lambda: any(d["manifest_id"] == "portfolio" for d in probe.docs(T.PLAN.name)), 30, "plan")
     doc = [d for d in probe.docs(T.PLAN.name) if d["manifest_id"] == "portfolio"][-1]
     assert doc["plans"] and {p["found_by"] for p in doc["plans"]} <= {
-        "beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid"}
+        "beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid", "local", "probe"}
     served = [d for d in probe.docs(T.EVAL_RESULT.name) if d.get("evaluator") == "evaluator_1"]
     assert served, "no batch reached the evaluator node"

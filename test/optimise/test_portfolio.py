@@ -24,11 +24,11 @@ def test_every_turn_runs_and_the_archive_is_the_union_front(truth5):
     p = truth5.problem
     res = portfolio(p, Budget(evaluations=6000), SMALL, seed=4)
     names = [ph["phase"] for ph in res.extra["phases"]]
-    assert names[:5] == ["beam", "mopso", "beam-stochastic", "paco", "hybrid"]
+    assert names[:5] == ["beam", "mopso", "beam-stochastic", "paco", "hybrid"] and names[-1] == "local"
     assert res.n_evaluations == sum(ph["evaluations"] for ph in res.extra["phases"])
     assert 6000 <= res.n_evaluations < 6000 + 2000  # stops at the first batch boundary after
     assert res.F.shape[0] == len(res.extra["found_by"]) and set(res.extra["found_by"]) <= {
-        "beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid"}
+        "beam", "polish", "mopso", "beam-wide", "beam-stochastic", "paco", "hybrid", "local", "probe"}
     np.testing.assert_allclose(p.evaluate_partial(p.initial_state(), res.orders, res.leg_vars)[0], res.F)
     assert len(non_dominated(res.F)) == res.F.shape[0] and (np.diff(res.F[:, 0]) >= 0).all()
     assert truth5.ratio(res.F) > 0.97
@@ -62,11 +62,32 @@ def test_the_wall_budget_bounds_the_run(truth6):
     assert guard.elapsed_s() < 5.0 and res.F.shape[0] > 0 and res.extra["stopped_by"] == "wall_s"
 
 
+def test_the_local_search_gets_the_reserve_and_never_loses_a_point(truth6):
+    """The last final_share of the budget goes to the local search of the archive; the
+    archive after it weakly dominates the one before (its input routes stay in)."""
+    import dataclasses
+
+    before = []
+
+    def cb(prog):
+        if prog.stage.startswith("auto/local") and not before:
+            before.append(prog.front())
+    res = portfolio(truth6.problem, Budget(evaluations=8000), SMALL, seed=2, callback=cb)
+    local = [ph for ph in res.extra["phases"] if ph["phase"] == "local"]
+    assert local and res.extra["phases"][-1]["phase"] == "local"
+    assert sum(ph["evaluations"] for ph in local) >= 0.5 * SMALL.final_share * 8000
+    assert before and all(((res.F <= f + 1e-12).all(axis=1)).any() for f in before[0][2])
+    none = portfolio(truth6.problem, Budget(evaluations=8000), dataclasses.replace(SMALL, final_share=0.0), seed=2)
+    assert "local" not in [ph["phase"] for ph in none.extra["phases"]]
+
+
 def test_settings_are_checked():
     with pytest.raises(ValueError):
         PortfolioSettings(optimisers=("mopso", "simulated_annealing"))
     with pytest.raises(ValueError):
         PortfolioSettings(share=0.0)
+    with pytest.raises(ValueError):
+        PortfolioSettings(first_share=0.9, final_share=0.2)
     with pytest.raises(ValueError):
         portfolio(None, Budget(), SMALL)
 
