@@ -11,13 +11,14 @@ and the rest by crowding distance), and makes ``neighbours`` children of each:
 
 * a Gaussian step on all leg variables (half the children), or on the variables of one leg
   chosen at random (the others), with standard deviation ``step`` x (upper - lower) per
-  variable; integer variables move by at least one unit when they move;
+  variable; the one leg's integer variables move by at least one unit, on all legs they are
+  rounded stochastically (up with the probability of the fraction);
 * with probability ``order_moves``, the child also swaps two neighbouring satellites of its
   order (a released one with the next, released or not: with n of N released this may bring
   an unreleased satellite in).
 
 All children of a round are evaluated in one batch. The archive keeps the non-dominated
-routes. Every route carries its own step: a route whose children put at least one point into
+routes, at most ``capacity`` (the most crowded go first, never the two ends). Every route carries its own step: a route whose children put at least one point into
 the archive keeps its step (and grows it by 1/``shrink`` up to ``step``), others shrink it
 by ``shrink``; children start with their parent's step. The search ends when every route's
 step is below ``min_step`` (converged: the portfolio hands its slice back), when the
@@ -142,10 +143,13 @@ def _children(rng, orders, legs, step, lo, hi, integer, k, n_release, s: LocalSe
         chosen = rng.integers(0, max(n_release, 1), len(parent))
         z[one_leg] *= (leg_of_var[None, :] == chosen[one_leg, None])
         whole = np.tile(integer, n)
-        if whole.any():  # an integer variable that moves moves by at least one unit
+        if whole.any():
             zi = z[:, whole]
-            zi = np.where(zi == 0.0, 0.0, np.sign(zi) * np.maximum(np.abs(np.rint(zi)), 1.0))
-            z[:, whole] = zi
+            # one leg: its integer variables move by at least one unit; all legs: stochastic
+            # rounding (a small step rarely moves an integer variable, never all of them)
+            at_least_one = np.sign(zi) * np.maximum(np.abs(np.rint(zi)), 1.0)
+            rounded = np.floor(zi + rng.random(zi.shape))
+            z[:, whole] = np.where(one_leg[:, None], np.where(zi == 0.0, 0.0, at_least_one), rounded)
         L = np.clip(L + z, np.tile(lo, n), np.tile(hi, n))
     if s.order_moves > 0 and n >= 2:
         swap = np.flatnonzero(rng.random(len(parent)) < s.order_moves)
