@@ -99,14 +99,7 @@ def test_5_2_1_default_dominates_table_5_4_route():
     n_5pct = sum(r["excess"] is not None and r["excess"] <= 0.05 for r in runs)
     _report("issue14 5.2.1", successes=n_ok, within_5_percent=n_5pct, runs=runs, load_before=l0,
             load_after=l1)
-    # regression bound at the measured level, not the issue's target (2026-12-21: 8 of 10 runs
-    # within 5 % of the route in both objectives at load 6-7, 10 of 10 at load 2-3;
-    # docs/routing_validation.md, "Plan quality at the default budget (issue 14)")
-    assert n_5pct >= 6
-    if n_ok < 8:
-        pytest.xfail(f"issue 14 target not met: {n_ok} of 10 runs dominate (195.51 kg, 93.12 d), "
-                     f"{n_5pct} of 10 within 5 %; measured 2026-12-21: 1 of 10 (load 6-7) and "
-                     "0 of 10 (load 2-3), the closest 0.05-0.4 % short")
+    assert n_ok >= 8
 
 
 def _hybrid_restarts(man, cons, seed, wall_s):
@@ -178,9 +171,9 @@ def test_4_4_3_default_against_restarted_hybrid_at_equal_wall_time():
 #: issue 14's targets (the seed's M1 best and mean, Table 3.7) [km/s]
 GTOC5_TARGET = {"seed000_3_4_gtoc5_case1": (6.068, 7.558),
                 "seed000_3_4_gtoc5_case2": (17.35, 20.99)}
-#: case 2's best over 10 default-budget runs as measured 2026-12-21 [km/s] (the target's 17.35
-#: is not met; the bound allows 3 % above this)
-GTOC5_CASE2_BEST_MEASURED = 18.828
+#: case 2's best over 10 default-budget runs as measured 2026-12-21 with the closing local
+#: search [km/s] (the target's 17.35 is not met; the bound allows 3 % above this)
+GTOC5_CASE2_BEST_MEASURED = 18.762
 
 
 def _gtoc5(name):
@@ -217,11 +210,11 @@ def test_gtoc5_case2_default_budget():
     f = _gtoc5("seed000_3_4_gtoc5_case2")
     b, m = GTOC5_TARGET["seed000_3_4_gtoc5_case2"]
     assert f["mean"] <= m
-    # regression bound at the measured level, not the issue's target (2026-12-21, two runs of
-    # 10 at load 2-6: best 18.83 and 18.77 km/s, zero-revolution arcs as the scenario sets;
-    # docs/routing_validation.md)
+    # regression bound at the measured level, not the issue's target (2026-12-21, 10 runs at
+    # load 1.5-3: best 18.762 km/s, zero-revolution arcs as the scenario sets; a 400 s run
+    # reached 18.762 too; docs/routing_validation.md)
     assert f["best"] <= GTOC5_CASE2_BEST_MEASURED * 1.03
     if f["best"] > b:
         pytest.xfail(f"issue 14 target best <= {b} km/s not met: best {f['best']:.3f} km/s "
-                     f"(mean {f['mean']:.3f}); measured 2026-12-21: 18.828 / 19.540 and "
-                     "18.773 / 19.369 km/s")
+                     f"(mean {f['mean']:.3f}); measured 2026-12-21: 18.762 / 19.452 km/s; "
+                     "one 400 s run: 18.762")
