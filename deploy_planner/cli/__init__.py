@@ -3,10 +3,10 @@
 import argparse
 import sys
 
-from . import compile as compile_, demo, plan, transfer
+from . import bag, compile as compile_, demo, plan, transfer
 from . import cancel, publish, replan, replay, select, up, watch  # ROS verbs import rclpy lazily
 
-VERBS = {"transfer": transfer, "demo": demo, "plan": plan, "compile": compile_}
+VERBS = {"transfer": transfer, "demo": demo, "plan": plan, "compile": compile_, "bag": bag}
 VERBS.update({"up": up, "publish": publish, "watch": watch, "select": select, "cancel": cancel,
               "replay": replay, "replan": replan})
 

@@ -1,0 +1,42 @@
+"""deploy-ops bag info / reindex as a user runs them (a real process)."""
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+DEMO = ROOT / "bags" / "seed000_4_4_1_leo6_demo.mcap"
+
+
+def _ops(*args):
+    return subprocess.run([sys.executable, "-m", "deploy_planner.cli", "bag", *map(str, args)],
+                          capture_output=True, text=True, timeout=120, cwd=str(ROOT),
+                          env=dict(os.environ, PYTHONPATH=str(ROOT)))
+
+
+def test_info_then_reindex_of_a_cut_bag(tmp_path):
+    out = _ops("info", DEMO)
+    assert out.returncode == 0, out.stderr
+    assert "Status:           finalised" in out.stdout and "Messages:         145" in out.stdout
+    assert "Topic: /deploy/plan | Type: std_msgs/msg/String | Count: 1 | QoS: reliable, transient_local, keep_last 1" \
+        in out.stdout
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(DEMO.read_bytes()[:20000])  # a recorder killed mid-file leaves such a tail
+    out = _ops("info", cut)
+    assert out.returncode == 1 and "NOT FINALISED" in out.stdout and "bag reindex" in out.stdout
+    out = _ops("reindex", cut)
+    assert out.returncode == 0, out.stderr
+    assert "the original is" in out.stdout and (tmp_path / "cut.mcap.orig").exists()
+    out = _ops("info", cut)
+    assert out.returncode == 0 and "Status:           finalised" in out.stdout
+    out = _ops("reindex", cut)
+    assert out.returncode == 2 and "already finalised" in out.stderr
+
+
+def test_errors_name_the_file(tmp_path):
+    shutil.copy(ROOT / "README.md", tmp_path / "r.mcap")
+    out = _ops("info", tmp_path / "r.mcap")
+    assert out.returncode == 2 and "r.mcap: not an MCAP file" in out.stderr
+    out = _ops("info", tmp_path / "none.mcap")
+    assert out.returncode == 2 and "No such file" in out.stderr
