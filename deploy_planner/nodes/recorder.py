@@ -59,6 +59,7 @@ from std_msgs.msg import String
 from msg_adapters import topics as T
 
 from ..recording import BagWriter, bag_path
+from ..recording.writer import COMPRESSIONS
 from ._common import declare, publish_diagnostics, run
 from .direct import NeverScheduled
 
@@ -179,6 +180,14 @@ class RecorderNode(Node):
         self.bag_dir = declare(self, "bag_dir", "bags", "directory of the bags")
         self.explicit = declare(self, "bag_path", "", "bag file (default: <bag_dir>/<stamp>_<id>.mcap)")
         self.flush_period_s = declare(self, "flush_period_s", 0.5, "chunk flush period [s]")
+        self.compression = declare(self, "compression", "zstd",
+                                   f"chunk compression: {', '.join(COMPRESSIONS)}")
+        self.parameter_errors: List[str] = []
+        if self.compression not in COMPRESSIONS:  # record anyway: a bad setting loses nothing
+            self.parameter_errors.append(f"compression: must be one of {', '.join(COMPRESSIONS)}, "
+                                         f"got {self.compression!r}; recording with zstd")
+            self.get_logger().error(f"parameter {self.parameter_errors[-1]}")
+            self.compression = "zstd"
         self.open_after_s = declare(self, "open_after_s", 5.0,
                                     "open the bag after this long even without a manifest")
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
@@ -310,7 +319,7 @@ class RecorderNode(Node):
         while self.path.exists():  # two sessions in one second
             self.path = self.path.with_name(f"{self.path.stem.rsplit('~', 1)[0]}~{n}.mcap")
             n += 1
-        self._writer = BagWriter(self.path, flush_interval_s=None,
+        self._writer = BagWriter(self.path, flush_interval_s=None, compression=self.compression,
                                  custom_data={"recorder": self.get_fully_qualified_name()})
         for topic in T.TOPICS.values():
             self._writer.add_topic(topic.name, topic.writer_qos)  # what the writers offer
@@ -353,7 +362,8 @@ class RecorderNode(Node):
         self._poll_lost_events()
         report = self.loss_report()
         lost = int(report["messages_lost"])
-        st = DiagnosticStatus(level=DiagnosticStatus.WARN if lost or self.n_write_errors else DiagnosticStatus.OK,
+        warn = lost or self.n_write_errors or self.parameter_errors
+        st = DiagnosticStatus(level=DiagnosticStatus.WARN if warn else DiagnosticStatus.OK,
                               name=f"deploy_planner/{self.get_name()}", hardware_id="",
                               message=(f"{lost} messages lost" if lost else "recording"))
         matched = {}
@@ -363,7 +373,8 @@ class RecorderNode(Node):
             except Exception:  # noqa: BLE001 - the node is going away
                 pass
         values = dict(report, queued=str(self._queue.qsize()), writers_seen=str(self.loss.writers),
-                      matched_writers=json.dumps(matched, sort_keys=True), bag=str(self.path or ""))
+                      matched_writers=json.dumps(matched, sort_keys=True), bag=str(self.path or ""),
+                      compression=self.compression, parameter_errors=json.dumps(self.parameter_errors))
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         publish_diagnostics(self, self.pub_diag, st)
 

@@ -2,7 +2,7 @@
 
 Profile ``ros2``; one schema ``std_msgs/msg/String`` (``ros2msg``, the .msg
 text); channels with message encoding ``cdr`` and the metadata rosbag2_storage_mcap
-writes (``offered_qos_profiles``, ``topic_type_hash``); zstd chunks; message
+writes (``offered_qos_profiles``, ``topic_type_hash``); zstd chunks (or lz4, or none); message
 indexes, statistics and summary; on close a ``rosbag2`` metadata record.
 
 Crash safety: chunks are written straight to the file (no user-space
@@ -32,6 +32,9 @@ from ._qos import dump_qos_profiles
 CHUNK_SIZE = 64 * 1024
 #: Default longest time [s] a written message waits in the open chunk.
 FLUSH_INTERVAL_S = 1.0
+#: Chunk compressions a bag may use (``compression`` of :class:`BagWriter`, the recorder's
+#: parameter of the same name); rosbag2_storage_mcap reads all three.
+COMPRESSIONS = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
 
 
 class _WriteThrough:
@@ -70,16 +73,20 @@ class BagWriter:
     ``BagWriter(path)``, then :meth:`add_topic` per topic, :meth:`write` per
     message, :meth:`close` (or use it as a context manager). The file must
     not exist yet. ``custom_data`` (str -> str) goes into the rosbag2 metadata.
+    ``compression``: the chunks' compression, a key of :data:`COMPRESSIONS`.
     """
 
     def __init__(self, path: Union[str, Path], chunk_size: int = CHUNK_SIZE,
                  flush_interval_s: Optional[float] = FLUSH_INTERVAL_S,
-                 custom_data: Optional[Dict[str, str]] = None, ros_distro: Optional[str] = None):
+                 custom_data: Optional[Dict[str, str]] = None, ros_distro: Optional[str] = None,
+                 compression: str = "zstd"):
+        if compression not in COMPRESSIONS:
+            raise ValueError(f"compression must be one of {', '.join(COMPRESSIONS)}; got {compression!r}")
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._raw = open(self.path, "xb", buffering=0)  # noqa: SIM115 - closed in close()
         self._writer = Writer(_WriteThrough(self._raw), chunk_size=chunk_size,
-                              compression=CompressionType.ZSTD)
+                              compression=COMPRESSIONS[compression])
         self._writer.start(profile="ros2", library=_library())
         self._schema_id = self._writer.register_schema(TYPE_NAME, SCHEMA_ENCODING,
                                                        STRING_MSG.encode("utf-8"))

@@ -258,3 +258,28 @@ def test_console_messages_survive_a_kill_inside_the_flush_period(nodes, probe, t
     got = [(x.topic, x.text) for x in read_truncated(bag)]
     assert (T.SELECT.name, sel) in got and (T.CANCEL.name, cancel) in got
     assert got[0][0] == T.MANIFEST.name
+
+
+@pytest.mark.timeout(120)
+@pytest.mark.parametrize("compression,used", [("lz4", "lz4"), ("none", ""), ("bzip9", "zstd")])
+def test_chunk_compression_is_a_parameter_and_a_bad_one_still_records(nodes, probe, tmp_path, compression, used):
+    """``compression`` selects the chunks' compression; an unknown value is named in
+    /diagnostics ``parameter_errors`` and the recorder records with zstd (nothing lost)."""
+    from mcap.reader import make_reader
+
+    bag = tmp_path / f"{compression}.mcap"
+    diag = _start(nodes, probe, bag_path=str(bag), compression=compression)
+    m, c = texts(*scenario(4, 1, manifest_id="comp"))
+    probe.publish(T.CONSTRAINTS, c)
+    probe.publish(T.MANIFEST, m)
+    probe.spin_until(lambda: diag.values and diag.values[-1].get("bag"), 20, "the bag open")
+    errors = json.loads(diag.values[-1]["parameter_errors"])
+    assert diag.values[-1]["compression"] == (used or "none")
+    assert (errors == []) == (compression != "bzip9")
+    if errors:
+        assert errors[0].startswith("compression: must be one of zstd, lz4, none, got 'bzip9'")
+    assert nodes.stop("recorder") == 0
+    with open(bag, "rb") as f:
+        kinds = {ci.compression for ci in make_reader(f).get_summary().chunk_indexes}
+    assert kinds == {used}
+    assert sorted(_read(bag)) == sorted([(T.CONSTRAINTS.name, c), (T.MANIFEST.name, m)])
