@@ -37,10 +37,13 @@ def writer_qos(topic: T.Topic):
     return T.to_rclpy(topic.writer_qos)
 
 
-def declare(node, name: str, default, description: str, read_only: bool = False):
-    """Declare a parameter with a descriptor; return its value."""
+def declare(node, name: str, default, description: str, read_only: bool = False,
+            dynamic_typing: bool = False):
+    """Declare a parameter with a descriptor; return its value. ``dynamic_typing``: any type
+    is accepted (the caller checks it), e.g. ``1`` for a parameter whose default is ``0.0``."""
     node.declare_parameter(name, default, ParameterDescriptor(description=description,
-                                                              read_only=read_only))
+                                                              read_only=read_only,
+                                                              dynamic_typing=dynamic_typing))
     return node.get_parameter(name).value
 
 

@@ -7,6 +7,14 @@ named, never split, by its inputs), or ``session`` when none arrives within
 ``bag_path`` is opened at start. A session with several runs keeps them all;
 their run ids tell them apart (``deploy-ops replan --run``).
 
+Splitting (``max_bag_size_mb``, ``max_bag_duration_s``; 0, the default: never): the session
+is then written as ``<stem>_0.mcap``, ``<stem>_1.mcap``, ... (rosbag2's naming). A file is
+finalised and the next begun at the first message after it reached either limit (its size
+counts complete chunks; its duration the receive times since its first message); every new
+file starts with the last message of each latched topic again, with its original times, so
+each file stands alone for replay and replan. Each file's ``custom_data`` holds the loss
+counts up to its end and its ``split_index``.
+
 Messages are recorded as they came (serialised CDR, never parsed: a hostile
 payload is stored byte for byte and cannot stop the recorder; only a
 manifest's id is read, from its first 64 KiB, without recursion). The
@@ -190,6 +198,15 @@ class RecorderNode(Node):
             self.compression = "zstd"
         self.open_after_s = declare(self, "open_after_s", 5.0,
                                     "open the bag after this long even without a manifest")
+        self.max_bag_bytes = self._limit("max_bag_size_mb", "split the bag at this size [MiB] (0: never)",
+                                         2 ** 20)
+        self.max_bag_ns = self._limit("max_bag_duration_s",
+                                      "split the bag after this long [s of receive time] (0: never)", 1e9)
+        self.split_index = 0
+        self.files: List[Path] = []
+        self._base_path: Optional[Path] = None
+        self._file_start_ns: Optional[int] = None
+        self._latched: Dict[str, tuple] = {}  # topic -> its last message, written again in each split
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.path: Optional[Path] = None
         self.n_received = 0
@@ -202,7 +219,7 @@ class RecorderNode(Node):
         self._pending: List[tuple] = []
         self._pending_bytes = 0
         self._t0 = time.monotonic()
-        self._lock = threading.Lock()  # the writer thread's state, read by diagnostics
+        self._lock = threading.RLock()  # the writer thread's state, read by diagnostics (re-entered by a split)
         self._queue: "queue.SimpleQueue[Optional[tuple]]" = queue.SimpleQueue()
         self._closed = False
         group = NeverScheduled()
@@ -226,6 +243,16 @@ class RecorderNode(Node):
         self._reading = threading.Thread(target=self._read_loop, name="recorder-reader", daemon=True)
         self._writing.start()
         self._reading.start()
+
+    def _limit(self, name: str, description: str, unit: float) -> int:
+        """A split limit parameter (>= 0; 0: no limit) in bytes or ns; a bad one is reported
+        and taken as 0 (the recorder records anyway)."""
+        value = declare(self, name, 0.0, description, dynamic_typing=True)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value >= 0:
+            self.parameter_errors.append(f"{name}: must be a number >= 0, got {value!r}; not splitting")
+            self.get_logger().error(f"parameter {self.parameter_errors[-1]}")
+            return 0
+        return int(value * unit)
 
     # -- reading thread: take every ready message, hand it to the queue ---------------------
     def _read_loop(self) -> None:
@@ -308,21 +335,66 @@ class RecorderNode(Node):
 
     def _write(self, item: tuple) -> None:
         topic, data, stamp, source = item
+        if self._split_due(stamp):
+            self._split()
+        if self._file_start_ns is None:
+            self._file_start_ns = stamp
         self._writer.write_serialized(topic, data, stamp, publish_ns=source)
         self.n_written += 1
+        if T.TOPICS[topic].latched:
+            self._latched[topic] = item
         if topic in CONSOLE_TOPICS:  # rare, sent once by a console that then exits: flushed at once
             self._writer.flush()
 
-    def _open(self, manifest_id: str) -> None:
-        self.path = Path(self.explicit) if self.explicit else bag_path(manifest_id, directory=self.bag_dir)
-        n = 1
-        while self.path.exists():  # two sessions in one second
-            self.path = self.path.with_name(f"{self.path.stem.rsplit('~', 1)[0]}~{n}.mcap")
-            n += 1
+    @property
+    def splitting(self) -> bool:
+        return bool(self.max_bag_bytes or self.max_bag_ns)
+
+    def _split_path(self, k: int) -> Path:
+        """File ``k`` of a split session: ``<stem>_<k>.mcap`` (rosbag2's naming); unsplit: the path."""
+        base = self._base_path
+        return base.with_name(f"{base.stem}_{k}.mcap") if self.splitting else base
+
+    def _split_due(self, stamp: int) -> bool:
+        w = self._writer
+        if not self.splitting or w.message_count == 0:
+            return False
+        return bool((self.max_bag_bytes and w.size_bytes >= self.max_bag_bytes) or
+                    (self.max_bag_ns and self._file_start_ns is not None and
+                     stamp - self._file_start_ns >= self.max_bag_ns))
+
+    def _new_writer(self) -> None:
         self._writer = BagWriter(self.path, flush_interval_s=None, compression=self.compression,
-                                 custom_data={"recorder": self.get_fully_qualified_name()})
+                                 custom_data={"recorder": self.get_fully_qualified_name(),
+                                              "split_index": str(self.split_index)})
         for topic in T.TOPICS.values():
             self._writer.add_topic(topic.name, topic.writer_qos)  # what the writers offer
+        self.files.append(self.path)
+        self._file_start_ns = None
+
+    def _split(self) -> None:
+        """Finalise this file (with the loss counts so far) and go on in the next, which starts
+        with the last message of every latched topic again (as rosbag2's recorder does)."""
+        self._writer.update_custom_data(self.loss_report())
+        self._writer.close()
+        self.get_logger().info(f"closed {self.path} (split {self.split_index})")
+        self.split_index += 1
+        self.path = self._split_path(self.split_index)
+        self._new_writer()
+        for topic, (_, data, stamp, source) in sorted(self._latched.items()):
+            self._writer.write_serialized(topic, data, stamp, publish_ns=source)
+        self.get_logger().info(f"recording to {self.path}")
+
+    def _open(self, manifest_id: str) -> None:
+        self._base_path = Path(self.explicit) if self.explicit else bag_path(manifest_id, directory=self.bag_dir)
+        self.path = self._split_path(0)
+        n = 1
+        while self.path.exists():  # two sessions in one second
+            stem = self._base_path.stem.rsplit('~', 1)[0]
+            self._base_path = self._base_path.with_name(f"{stem}~{n}.mcap")
+            self.path = self._split_path(0)
+            n += 1
+        self._new_writer()
         for item in self._pending:
             self._write(item)
         self._pending.clear()
@@ -374,7 +446,8 @@ class RecorderNode(Node):
                 pass
         values = dict(report, queued=str(self._queue.qsize()), writers_seen=str(self.loss.writers),
                       matched_writers=json.dumps(matched, sort_keys=True), bag=str(self.path or ""),
-                      compression=self.compression, parameter_errors=json.dumps(self.parameter_errors))
+                      compression=self.compression, parameter_errors=json.dumps(self.parameter_errors),
+                      split_index=str(self.split_index))
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
         publish_diagnostics(self, self.pub_diag, st)
 

@@ -149,6 +149,15 @@ class BagWriter:
         if self._flush_interval is not None and time.monotonic() - self._last_flush > self._flush_interval:
             self.flush()
 
+    @property
+    def size_bytes(self) -> int:
+        """Bytes written to the file so far (complete chunks; the open one is not counted)."""
+        return self._raw.tell()
+
+    @property
+    def message_count(self) -> int:
+        return sum(self._counts.values())
+
     def update_custom_data(self, data: Dict[str, str]) -> None:
         """Add to (or replace in) the ``custom_data`` of the rosbag2 metadata written at close."""
         self._custom.update({str(k): str(v) for k, v in data.items()})

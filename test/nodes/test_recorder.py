@@ -283,3 +283,43 @@ def test_chunk_compression_is_a_parameter_and_a_bad_one_still_records(nodes, pro
         kinds = {ci.compression for ci in make_reader(f).get_summary().chunk_indexes}
     assert kinds == {used}
     assert sorted(_read(bag)) == sorted([(T.CONSTRAINTS.name, c), (T.MANIFEST.name, m)])
+
+
+@pytest.mark.timeout(120)
+@pytest.mark.parametrize("limits", [{"max_bag_duration_s": 0.6}, {"max_bag_size_mb": 0.25}],
+                         ids=["duration", "size"])
+def test_split_by_duration_or_size_each_file_stands_alone(nodes, probe, tmp_path, limits):
+    """max_bag_duration_s / max_bag_size_mb split the session into <stem>_<k>.mcap files, each
+    finalised, each starting with the latched topics' last messages; every message is in
+    exactly one file (latched re-writes aside), in order."""
+    diag = _start(nodes, probe, bag_path=str(tmp_path / "s.mcap"), **limits)
+    m, c = texts(*scenario(4, 1, manifest_id="split"))
+    probe.publish(T.CONSTRAINTS, c)
+    probe.publish(T.MANIFEST, m)
+    import base64
+
+    sent = []
+    for k in range(60):  # 40 of 30 kB each, incompressible: 1.2 MB in the chunks
+        pad = base64.b64encode(os.urandom(22_500)).decode() if k >= 20 else ""
+        sent.append(_status(k, pad))
+        probe.publish(T.STATUS, sent[-1], ack=False)
+        probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")
+        probe.spin_for(0.05)
+    probe.spin_for(1.5)
+    assert int(diag.values[-1]["split_index"]) >= 2, nodes.log("recorder")[-3000:]
+    assert nodes.stop("recorder") == 0
+    files = sorted(tmp_path.glob("s_*.mcap"), key=lambda p: int(p.stem.split("_")[1]))
+    assert [p.name for p in files] == [f"s_{k}.mcap" for k in range(len(files))] and len(files) >= 3
+    assert not (tmp_path / "s.mcap").exists()
+    statuses = []
+    for k, f in enumerate(files):
+        with BagReader(f) as bag:
+            msgs = list(bag)
+            meta = bag.metadata()
+        assert meta["custom_data"]["split_index"] == str(k)
+        got = _read(f)  # rosbags reads each file on its own
+        assert (T.MANIFEST.name, m) in got and (T.CONSTRAINTS.name, c) in got
+        statuses += [x.text for x in msgs if x.topic == T.STATUS.name]
+        if "max_bag_size_mb" in limits and k < len(files) - 1:  # the limit, one chunk and the latched
+            assert 0.25 * 2 ** 20 <= os.path.getsize(f) < 0.5 * 2 ** 20
+    assert statuses == sent
