@@ -50,6 +50,15 @@ def recorded_inputs(messages, run_id=None):
     manifests = {digest(m.text): m.text for m in messages if m.topic == "/deploy/manifest"}
     constraints = {digest(m.text): m.text for m in messages if m.topic == "/deploy/constraints"}
     constraints[digest("")] = ""
+    for m in messages:  # the planner's copy for the evaluators: the inputs of the run then running,
+        if m.topic != "/deploy/eval/problem":  # in the bag of a recorder restarted after the
+            continue                           # console that published them had exited
+        try:
+            doc = json.loads(m.text)
+            manifests.setdefault(digest(doc["manifest"]), doc["manifest"])
+            constraints.setdefault(digest(doc["constraints"]), doc["constraints"])
+        except (ValueError, KeyError, TypeError):
+            continue
     if key[0] not in manifests or key[1] not in constraints:
         raise ValueError(f"the inputs of run {plan_doc['run_id']!r} are not in the bag")
     timelines = [json.loads(m.text) for m in messages if m.topic == "/deploy/timeline"]
