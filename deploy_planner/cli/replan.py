@@ -14,6 +14,12 @@ remaining propellant, the remaining satellites with their targets drifted by
 the secular J2 rates to that epoch; release deadlines and the mission limit
 are shifted by the elapsed time. Slot references of orbits already served are
 not carried over (the first release after K sets them again).
+
+A run bounded by wall time (the portfolio's default budget, or ``budget.wall_s``)
+evaluates as many routes as the machine managed then, so its front cannot be
+reproduced exactly: the replan says so and compares the hypervolumes of the two
+fronts' feasible plans at one reference point instead; ``--check`` then exits 3
+(not checkable exactly).
 """
 import json
 import sys
@@ -31,7 +37,8 @@ def add_arguments(parser):
     parser.add_argument("--seed", type=int, default=None, help="seed (default: the recorded run's)")
     parser.add_argument("--out", default=None, help="write the new front (plan@2 JSON) here")
     parser.add_argument("--check", action="store_true",
-                        help="exit 1 unless the new front equals the recorded one")
+                        help="exit 1 unless the new front equals the recorded one (3: the run was "
+                             "bounded by wall time, not reproducible exactly)")
 
 
 def recorded_inputs(messages, run_id=None):
@@ -109,6 +116,27 @@ def after_release(manifest, constraints, plan, k: int):
     return new_manifest, new_constraints
 
 
+def _wall_bounded_words(wall_s: float, recorded: list, replanned: list) -> str:
+    """Why a wall-bounded run's front differs, and the two fronts' hypervolumes (feasible
+    plans, [kg d], at 1.1 x the nadir of both)."""
+    import numpy as np
+
+    from ..routing.pareto import hypervolume_2d
+
+    def F(plans):
+        return np.array([[p["propellant"], p["duration"]] for p in plans if p.get("feasible", True)],
+                        float).reshape(-1, 2)
+    a, b = F(recorded), F(replanned)
+    words = (f"the run was bounded by wall time ({wall_s:g} s): its front depends on how many routes "
+             "the machine evaluated in it and is not reproduced exactly")
+    if len(a) and len(b):
+        ref = np.vstack([a, b]).max(axis=0) * 1.1
+        ha, hb = hypervolume_2d(a, ref), hypervolume_2d(b, ref)
+        words += (f"; hypervolume of the feasible plans at ({ref[0]:.4g} kg, {ref[1]:.4g} d): recorded "
+                  f"{ha:.6g}, replanned {hb:.6g} (ratio {hb / ha if ha else float('inf'):.3f})")
+    return words
+
+
 def _without_finders(plans: list) -> list:
     return [{k: v for k, v in p.items() if k != "found_by"} for p in plans]
 
@@ -150,6 +178,9 @@ def main(args) -> int:
         # plan@1 recordings name no finder (plan@2's found_by): the plans themselves must agree
         equal = _without_finders(doc["plans"]) == _without_finders(plan_doc["plans"])
         print("front identical to the recorded one" if equal else "front DIFFERS from the recorded one")
+        if not equal and info.budget.get("wall_s") is not None:
+            print(_wall_bounded_words(info.budget["wall_s"], plan_doc["plans"], doc["plans"]))
+            return 3 if args.check else 0
         if args.check and not equal:
             return 1
     elif args.check:
