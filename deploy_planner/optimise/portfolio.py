@@ -20,6 +20,10 @@ budget (:class:`~.budget.Budget`: wall seconds and/or evaluations):
 With a wall budget, the random routes of the probe that measures the leg rate enter the archive
 first (``"probe"``), so that progress carries a front from the first beam's first level on.
 
+Progress reports carry the hypervolume of the archive (as of the last phase's end) at one
+reference point per run, fixed from the archive after the first beam, so it never decreases
+(NaN during the first beam).
+
 Every phase's front enters the archive, which keeps the non-dominated routes with the name of
 the phase that found each (``extra["found_by"]``: ``"beam"``, ``"mopso"``, ``"beam-wide"``, ``"beam-stochastic"``,
 ``"paco"``, ``"hybrid"``, ``"polish"`` for the beam's polished legs, ``"local"``, ``"probe"``). Progress is reported with
@@ -36,9 +40,9 @@ from typing import Callable, List, Optional, Tuple
 
 import numpy as np
 
-from deploy_planner.routing.pareto import non_dominated
+from deploy_planner.routing.pareto import hypervolume_2d, non_dominated
 
-from ._common import Callback, Progress, RouteResult, as_rng, child_rng
+from ._common import Callback, Progress, RouteResult, as_rng, child_rng, default_ref_point
 from .beam import BeamSettings, _n_release, beam_search
 from .branch_and_bound import BranchAndBoundSettings, branch_and_bound
 from .budget import Budget, BudgetGuard
@@ -232,7 +236,11 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     history: List[Progress] = []
     phases: list = []
     # wide: the next wide beam's level; reserve: the share of the budget kept for the local search
-    state: dict = {"offset": 0, "stop": False, "wide": 1, "reserve": settings.final_share}
+    # ref, hv: the run's reference point (fixed by the archive after the first beam) and the
+    # archive's hypervolume there, which every progress report carries (each phase's own is
+    # relative to its own reference point: it would jump from phase to phase)
+    state: dict = {"offset": 0, "stop": False, "wide": 1, "reserve": settings.final_share,
+                   "ref": None, "hv": math.nan}
 
     def left() -> Tuple[Optional[float], Optional[int]]:
         """Wall seconds and evaluations left before the reserve (None: no such limit)."""
@@ -261,7 +269,8 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
                 tmp.add(o, lv, F, [name] * len(F))
                 return tmp.snapshot()
             q = dataclasses.replace(p, n_evaluations=state["offset"] + p.n_evaluations,
-                                    stage=f"auto/{name}:{p.stage}", front=merged)
+                                    stage=f"auto/{name}:{p.stage}", front=merged,
+                                    hypervolume=state["hv"])
             history.append(dataclasses.replace(q, front=None))
             if outer(q) is False:
                 state["stop"] = True
@@ -272,6 +281,10 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
         orders, legs, F, labels, n_eval = fn(guard)
         phase_best = float(np.min(F[:, 0])) if len(F) else math.inf
         archive.add(orders, legs, F, labels)
+        if state["ref"] is None and len(archive.found_by):
+            state["ref"] = default_ref_point(archive.F)
+        if state["ref"] is not None:
+            state["hv"] = hypervolume_2d(archive.F, state["ref"])
         state["offset"] += n_eval
         phases.append({"phase": name, "evaluations": int(n_eval), "wall_s": round(guard.elapsed_s(), 3),
                        "ended_by": guard.stopped_by or "done", "archive": len(archive.found_by),
@@ -396,6 +409,6 @@ def portfolio(problem: RouteProblem, budget: Budget, settings: PortfolioSettings
     O, L, F = O[order], L[order], F[order]
     found_by = [archive.found_by[i] for i in order]
     cancelled = outer.stopped_by == "cancelled"
-    return RouteResult(np.hstack([O.astype(float), L]), F, history, state["offset"], cancelled, None,
+    return RouteResult(np.hstack([O.astype(float), L]), F, history, state["offset"], cancelled, state["ref"],
                        {"found_by": found_by, "phases": phases, "stopped_by": outer.stopped_by},
                        orders=O, leg_vars=L, states=[None] * len(found_by))

@@ -7,7 +7,7 @@ from deploy_planner.optimise import BeamSettings, MopsoSettings, PacoSettings
 from deploy_planner.optimise.branch_and_bound import BranchAndBoundSettings
 from deploy_planner.optimise.budget import Budget, BudgetGuard
 from deploy_planner.optimise.portfolio import PortfolioSettings, portfolio
-from deploy_planner.routing.pareto import non_dominated
+from deploy_planner.routing.pareto import hypervolume_2d, non_dominated
 
 SMALL = PortfolioSettings(
     beam=BeamSettings(width=6, leg_samples=4, refine_rounds=1, refine_samples=3, polish_orders=1,
@@ -103,3 +103,14 @@ def test_fit_beam_narrows_the_first_beam_to_its_rows():
     assert beam_evaluation_bound(fitted, 48) <= big / 20 < big
     floor = fit_beam(s, 48, 48, 1)
     assert (floor.width, floor.leg_samples, floor.refine_samples) == (2, 4, 2)
+
+
+def test_progress_hypervolume_is_the_archives_at_one_reference_and_never_decreases(truth6):
+    seen = []
+    res = portfolio(truth6.problem, Budget(evaluations=6000), SMALL, seed=3, callback=seen.append)
+    hv = np.array([q.hypervolume for q in seen])
+    first = [q for q in seen if q.stage.startswith("auto/beam:")]
+    assert first and all(np.isnan(q.hypervolume) for q in first)
+    hv = hv[~np.isnan(hv)]
+    assert len(hv) > 10 and (np.diff(hv) >= 0).all()
+    assert res.ref_point is not None and hv[-1] <= hypervolume_2d(res.F, res.ref_point) + 1e-9
