@@ -22,12 +22,27 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush raises nothing."""
+    import os
+
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        return int(args._main(args) or 0)
+        rc = int(args._main(args) or 0)
+        sys.stdout.flush()  # a closed pipe raises here, inside the handlers below
+        return rc
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # the reader went away (deploy-ops bag info BAG | head): not an error
+        _quiet_stdout()
+        return 141
     except (ValueError, OSError) as exc:
         print(f"deploy-ops {args.verb}: error: {exc}", file=sys.stderr)
         return 2

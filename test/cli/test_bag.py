@@ -40,3 +40,14 @@ def test_errors_name_the_file(tmp_path):
     assert out.returncode == 2 and "r.mcap: not an MCAP file" in out.stderr
     out = _ops("info", tmp_path / "none.mcap")
     assert out.returncode == 2 and "No such file" in out.stderr
+
+
+def test_a_reader_that_goes_away_is_not_an_error():
+    """``deploy-ops bag info BAG | head -2``: the closed pipe ends the verb quietly (141, as a
+    shell reports SIGPIPE), without 'error: Broken pipe' or a traceback."""
+    proc = subprocess.Popen([sys.executable, "-m", "deploy_planner.cli", "bag", "info", str(DEMO)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=str(ROOT),
+                            env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    proc.stdout.close()  # before the child has written (it is still importing)
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 141 and err == "", err
