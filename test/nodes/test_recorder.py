@@ -261,7 +261,7 @@ def test_console_messages_survive_a_kill_inside_the_flush_period(nodes, probe, t
 
 
 @pytest.mark.timeout(120)
-@pytest.mark.parametrize("compression,used", [("lz4", "lz4"), ("none", ""), ("bzip9", "zstd")])
+@pytest.mark.parametrize("compression,used", [("lz4", "lz4"), ("bzip9", "zstd")])
 def test_chunk_compression_is_a_parameter_and_a_bad_one_still_records(nodes, probe, tmp_path, compression, used):
     """``compression`` selects the chunks' compression; an unknown value is named in
     /diagnostics ``parameter_errors`` and the recorder records with zstd (nothing lost)."""

@@ -253,3 +253,26 @@ def test_serialized_messages_are_stored_as_received(tmp_path):
     found = recover(src, dst)
     assert found.raw == raw
     assert scan(dst).raw == raw
+
+
+@pytest.mark.parametrize("compression,stored", [("zstd", "zstd"), ("lz4", "lz4"), ("none", "")])
+def test_chunk_compression_is_selectable_and_every_reader_reads_it(tmp_path, compression, stored):
+    from mcap.reader import make_reader
+    from rosbags.highlevel import AnyReader
+
+    from deploy_planner.recording.rosbag2_dir import export_rosbag2_dir
+
+    path = tmp_path / f"{compression}.mcap"
+    texts = [json.dumps({"schema": "status@1", "k": k, "pad": "y" * 500}) for k in range(200)]
+    with BagWriter(path, compression=compression, chunk_size=4096) as w:
+        w.add_topic("/deploy/status")
+        for k, t in enumerate(texts):
+            w.write("/deploy/status", t, 10 + k)
+    with open(path, "rb") as f:
+        assert {ci.compression for ci in make_reader(f).get_summary().chunk_indexes} == {stored}
+    with BagReader(path) as bag:
+        assert [m.text for m in bag] == texts
+    with AnyReader([export_rosbag2_dir(path, tmp_path / "d")]) as r:
+        assert [r.deserialize(raw, c.msgtype).data for c, _, raw in r.messages()] == texts
+    with pytest.raises(ValueError, match="compression must be one of zstd, lz4, none; got 'gz'"):
+        BagWriter(tmp_path / "x.mcap", compression="gz")

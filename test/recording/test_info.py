@@ -9,8 +9,6 @@ import pytest
 from deploy_planner.recording import BagError, BagReader, scan
 from deploy_planner.recording.info import bag_info, reindex
 
-from .test_killed_recorder import killed_bag  # noqa: F401 - the fixture
-
 BAGS = Path(__file__).resolve().parents[2] / "bags"
 DEMO = BAGS / "seed000_4_4_1_leo6_demo.mcap"
 
@@ -28,7 +26,7 @@ def test_info_of_a_finalised_bag_matches_its_messages():
     assert by_topic["/deploy/manifest"].qos["durability"] == "transient_local"
 
 
-def test_info_of_a_killed_recorders_bag_and_its_reindex_in_place(killed_bag, tmp_path):  # noqa: F811
+def test_info_of_a_killed_recorders_bag_and_its_reindex_in_place(killed_bag, tmp_path):
     bag = tmp_path / "k.mcap"
     shutil.copy(killed_bag, bag)
     before = bag.read_bytes()
@@ -53,7 +51,7 @@ def test_info_of_a_killed_recorders_bag_and_its_reindex_in_place(killed_bag, tmp
         reindex(bag)
 
 
-def test_reindex_elsewhere_leaves_the_original_and_refuses_to_overwrite(killed_bag, tmp_path):  # noqa: F811
+def test_reindex_elsewhere_leaves_the_original_and_refuses_to_overwrite(killed_bag, tmp_path):
     before = Path(killed_bag).read_bytes()
     out = tmp_path / "fixed.mcap"
     res = reindex(killed_bag, out)
