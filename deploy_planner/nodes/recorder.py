@@ -203,7 +203,6 @@ class RecorderNode(Node):
         self.max_bag_ns = self._limit("max_bag_duration_s",
                                       "split the bag after this long [s of receive time] (0: never)", 1e9)
         self.split_index = 0
-        self.files: List[Path] = []
         self._base_path: Optional[Path] = None
         self._file_start_ns: Optional[int] = None
         self._latched: Dict[str, tuple] = {}  # topic -> its last message, written again in each split
@@ -369,7 +368,6 @@ class RecorderNode(Node):
                                               "split_index": str(self.split_index)})
         for topic in T.TOPICS.values():
             self._writer.add_topic(topic.name, topic.writer_qos)  # what the writers offer
-        self.files.append(self.path)
         self._file_start_ns = None
 
     def _split(self) -> None:
@@ -437,7 +435,9 @@ class RecorderNode(Node):
         warn = lost or self.n_write_errors or self.parameter_errors
         st = DiagnosticStatus(level=DiagnosticStatus.WARN if warn else DiagnosticStatus.OK,
                               name=f"deploy_planner/{self.get_name()}", hardware_id="",
-                              message=(f"{lost} messages lost" if lost else "recording"))
+                              message=(f"{lost} messages lost" if lost else
+                                       "recording; bad parameters: " + "; ".join(self.parameter_errors)
+                                       if self.parameter_errors else "recording"))
         matched = {}
         for name, sub in self._subs:
             try:

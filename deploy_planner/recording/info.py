@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List, Optional, Union
 
+from ._cdr import TYPE_NAME
 from .reader import BagError, BagReader, recover, scan
 
 
@@ -87,8 +88,6 @@ def _truncated_info(path: Path, size: int) -> BagInfo:
     for m in found.messages:
         counts[m.topic] = counts.get(m.topic, 0) + 1
     stamps = [m.stamp_ns for m in found.messages]
-    from ._cdr import TYPE_NAME
-
     topics = [TopicInfo(t, TYPE_NAME, counts.get(t, 0), q) for t, q in found.topics.items()]
     return BagInfo(path, size, False, start_ns=min(stamps) if stamps else None,
                    end_ns=max(stamps) if stamps else None, message_count=len(found.messages),
