@@ -164,6 +164,34 @@ def sort_front(F: np.ndarray) -> np.ndarray:
     return non_dominated(F)
 
 
+def crowding_distance(F: np.ndarray) -> np.ndarray:
+    """Crowding distance (NSGA-II) of the rows of one front F (m, 2); extremes inf."""
+    m = F.shape[0]
+    d = np.zeros(m)
+    if m <= 2:
+        return np.full(m, np.inf)
+    for c in range(2):
+        o = np.argsort(F[:, c], kind="stable")
+        span = F[o[-1], c] - F[o[0], c]
+        d[o[0]] = d[o[-1]] = np.inf
+        if span > 0:
+            d[o[1:-1]] += (F[o[2:], c] - F[o[:-2], c]) / span
+    return d
+
+
+def distinct_front(orders: np.ndarray, legs: np.ndarray, F: np.ndarray, n_release: int) -> list:
+    """Indices of the non-dominated rows of F (m, 2) that are distinct routes: the first of
+    the rows with the same first ``n_release`` satellites and leg variables (to 12 decimals)
+    is kept. Ascending in F[:, 0]."""
+    keep, seen = [], set()
+    for i in (non_dominated(F) if F.shape[0] else []):
+        key = (tuple(orders[i, :n_release]), tuple(np.round(legs[i], 12)))
+        if key not in seen:
+            seen.add(key)
+            keep.append(int(i))
+    return keep
+
+
 def child_rng(rng: np.random.Generator) -> np.random.Generator:
     """A new independent generator drawn deterministically from ``rng``."""
     return np.random.default_rng(int(rng.integers(0, 2 ** 63 - 1)))

@@ -64,7 +64,7 @@ import numpy as np
 from deploy_planner.routing.pareto import non_dominated, non_dominated_mask
 
 from ._common import (Callback, Progress, RouteResult, Variables, as_rng, child_rng,
-                      default_ref_point, front_hypervolume, sanitise)
+                      crowding_distance, default_ref_point, front_hypervolume, sanitise)
 from .mopso import MopsoSettings, Swarm
 from .problem import RouteProblem, leg_count
 
@@ -170,21 +170,6 @@ class _Node:
     mask: int = 0
 
 
-def _crowding(F: np.ndarray) -> np.ndarray:
-    """Crowding distance (NSGA-II) of the rows of one front F (m, 2); extremes inf."""
-    m = F.shape[0]
-    d = np.zeros(m)
-    if m <= 2:
-        return np.full(m, np.inf)
-    for c in range(2):
-        o = np.argsort(F[:, c], kind="stable")
-        span = F[o[-1], c] - F[o[0], c]
-        d[o[0]] = d[o[-1]] = np.inf
-        if span > 0:
-            d[o[1:-1]] += (F[o[2:], c] - F[o[:-2], c]) / span
-    return d
-
-
 def _fronts(F: np.ndarray) -> List[np.ndarray]:
     """Non-dominated sorting of the finite rows: list of index arrays, first front first."""
     rest = np.flatnonzero(np.isfinite(F).all(axis=1))
@@ -200,7 +185,7 @@ def _fronts(F: np.ndarray) -> List[np.ndarray]:
 
 def _cut(F: np.ndarray, idx: np.ndarray, n: int) -> np.ndarray:
     """The ``n`` rows of front ``idx`` with the largest crowding distance (ties: by F[:, 0])."""
-    cd = _crowding(F[idx])
+    cd = crowding_distance(F[idx])
     o = np.lexsort((F[idx, 0], -cd))
     return idx[o[:n]]
 
@@ -221,7 +206,7 @@ def _select(F: np.ndarray, width: int, stochastic: bool, pressure: float,
     if idx.size <= width:
         return np.sort(idx)
     rank = np.concatenate([np.full(fr.size, r) for r, fr in enumerate(fronts)]).astype(float)
-    crowd = np.concatenate([_crowding(F[fr]) for fr in fronts])
+    crowd = np.concatenate([crowding_distance(F[fr]) for fr in fronts])
     finite = np.isfinite(crowd)
     top = crowd[finite].max() if finite.any() else 0.0
     cn = np.where(finite, crowd / top if top > 0 else 0.0, 1.0)

@@ -34,9 +34,8 @@ from typing import Optional
 
 import numpy as np
 
-from deploy_planner.routing.pareto import non_dominated
-
-from ._common import Callback, Progress, RouteResult, as_rng, default_ref_point, front_hypervolume
+from ._common import (Callback, Progress, RouteResult, as_rng, crowding_distance, default_ref_point,
+                      distinct_front, front_hypervolume)
 from .problem import RouteProblem, leg_count
 
 
@@ -73,19 +72,6 @@ class LocalSearchSettings:
             raise ValueError("need 0 < step <= 1, min_step > 0, 0 < shrink < 1, 0 <= order_moves <= 1")
 
 
-def _crowding(F: np.ndarray) -> np.ndarray:
-    """Crowding distance of a 2-objective front sorted by F[:, 0] (ends: inf)."""
-    m = F.shape[0]
-    d = np.zeros(m)
-    if m <= 2:
-        return np.full(m, np.inf)
-    d[0] = d[-1] = np.inf
-    for j in range(2):
-        span = max(F[:, j].max() - F[:, j].min(), 1e-300)
-        d[1:-1] += np.abs(F[2:, j] - F[:-2, j]) / span
-    return d
-
-
 class _LocalArchive:
     """Non-dominated routes, each with a step, an id and (for this round's children) the
     index of its parent; duplicates (same released order and legs) dropped, first kept."""
@@ -114,15 +100,9 @@ class _LocalArchive:
         S = np.concatenate([self.step, step[ok]])
         ids = np.concatenate([self.ids, new_ids])
         P = np.concatenate([np.full(len(self.step), -1), origin[ok]])
-        keep, seen = [], set()
-        for i in (non_dominated(G) if len(G) else []):
-            key = self.key(O[i], L[i])
-            if key not in seen:
-                seen.add(key)
-                keep.append(i)
-        keep = np.array(sorted(keep, key=lambda i: G[i, 0]), dtype=np.int64)
+        keep = np.array(distinct_front(O, L, G, self.n_release), dtype=np.int64)
         while keep.size > self.capacity:  # one at a time: a removal changes its neighbours' distance
-            keep = np.delete(keep, int(np.argmin(_crowding(G[keep]))))
+            keep = np.delete(keep, int(np.argmin(crowding_distance(G[keep]))))
         self.orders, self.legs, self.F, self.step = O[keep], L[keep], G[keep], S[keep]
         self.ids, self.origin = ids[keep], P[keep]
 
@@ -190,7 +170,7 @@ def local_search(problem: RouteProblem, orders: np.ndarray, legs: np.ndarray, F:
             ended = "converged"
             break
         if live.size > s.max_routes:
-            d = _crowding(arch.F)[live]
+            d = crowding_distance(arch.F)[live]
             live = live[np.argsort(-d, kind="stable")[:s.max_routes]]
         O, L, parent = _children(rng, arch.orders[live], arch.legs[live], arch.step[live], lo, hi,
                                  integer, k, n_release, s)

@@ -40,9 +40,10 @@ from typing import Callable, List, Optional, Tuple
 
 import numpy as np
 
-from deploy_planner.routing.pareto import hypervolume_2d, non_dominated
+from deploy_planner.routing.pareto import hypervolume_2d
 
-from ._common import Callback, Progress, RouteResult, as_rng, child_rng, default_ref_point
+from ._common import (Callback, Progress, RouteResult, as_rng, child_rng, default_ref_point,
+                      distinct_front)
 from .beam import BeamSettings, _n_release, beam_search
 from .branch_and_bound import BranchAndBoundSettings, branch_and_bound
 from .budget import Budget, BudgetGuard
@@ -135,13 +136,8 @@ class _Archive:
         L = np.vstack([self.legs, legs[ok]])
         G = np.vstack([self.F, F[ok]])
         tags = self.found_by + [t for t, good in zip(labels, ok) if good]
-        keep, seen = [], set()
-        for i in non_dominated(G) if G.shape[0] else []:
-            key = (tuple(O[i]), tuple(np.round(L[i], 12)))
-            if key not in seen:  # the first finder keeps the point
-                seen.add(key)
-                keep.append(i)
-        keep = np.array(sorted(keep), dtype=np.int64)
+        # the first finder keeps the point; rows stay in arrival order
+        keep = np.array(sorted(distinct_front(O, L, G, O.shape[1])), dtype=np.int64)
         self.orders, self.legs, self.F = O[keep], L[keep], G[keep]
         self.found_by = [tags[i] for i in keep]
 

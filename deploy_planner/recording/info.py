@@ -65,10 +65,9 @@ def bag_info(path: Union[str, Path]) -> BagInfo:
     with reader:
         s = reader.summary
         stats = s.statistics
-        schemas = s.schemas
+        schemas, qos = s.schemas, reader.topics
         topics = [TopicInfo(c.topic, schemas[c.schema_id].name if c.schema_id in schemas else "",
-                            stats.channel_message_counts.get(cid, 0) if stats else 0,
-                            reader.topics.get(c.topic))
+                            stats.channel_message_counts.get(cid, 0) if stats else 0, qos.get(c.topic))
                   for cid, c in sorted(s.channels.items())]
         meta = reader.metadata() or {}
         comps = {ci.compression for ci in s.chunk_indexes}

@@ -274,7 +274,7 @@ def test_chunk_compression_is_a_parameter_and_a_bad_one_still_records(nodes, pro
     probe.publish(T.MANIFEST, m)
     probe.spin_until(lambda: diag.values and diag.values[-1].get("bag"), 20, "the bag open")
     errors = json.loads(diag.values[-1]["parameter_errors"])
-    assert diag.values[-1]["compression"] == (used or "none")
+    assert diag.values[-1]["compression"] == used
     assert (errors == []) == (compression != "bzip9")
     if errors:
         assert errors[0].startswith("compression: must be one of zstd, lz4, none, got 'bzip9'")
