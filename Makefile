@@ -8,14 +8,22 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
 export PYTHONHASHSEED := 0
 
-.PHONY: venv demo test validate bench clean
+#: the interface package's sources: a change rebuilds it (tools/build_interfaces.py)
+MSGS := deploy_planner_msgs
+MSG_SOURCES := $(wildcard $(MSGS)/msg/*.msg) $(MSGS)/CMakeLists.txt $(MSGS)/package.xml \
+	$(MSGS)/requirements-build.txt tools/build_interfaces.py
+
+.PHONY: venv interfaces demo test validate bench clean
 
 venv: $(STAMP)
 
-$(STAMP): requirements.txt requirements-dev.txt setup.py
+interfaces: $(STAMP)
+
+$(STAMP): requirements.txt requirements-dev.txt setup.py $(MSG_SOURCES)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -r requirements-dev.txt
+	$(PY) -m pip install -q -r requirements-dev.txt -r $(MSGS)/requirements-build.txt
+	$(PY) tools/build_interfaces.py
 	$(PY) -m pip install -q -e . --no-deps
 	$(VENV)/bin/deploy-ops compile
 	touch $(STAMP)
@@ -35,4 +43,4 @@ bench: $(STAMP)
 	$(PY) bench/run_all.py
 
 clean:
-	rm -rf $(VENV) .numba_cache .pytest_cache
+	rm -rf $(VENV) .numba_cache .pytest_cache build/$(MSGS)

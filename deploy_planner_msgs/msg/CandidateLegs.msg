@@ -1,0 +1,2 @@
+# The legs of one evaluated candidate.
+Leg[] legs
