@@ -1,0 +1,140 @@
+"""Domain and wire objects <-> the typed messages of deploy_planner_msgs (docs/wire_formats.md).
+
+Every topic carries one message type (:data:`TYPES`). Encoding: :func:`to_msg`. Decoding:
+:func:`from_msg` reads the message's fields into the tree of its document (the JSON form that
+the console's YAML/JSON files and the recordings before the typed interface hold) and decodes
+that with every check of :mod:`msg_adapters.codec`; a rejection is one DecodeError whose path
+names the message's field (``$.satellites[2].orbit.a_du``). The evaluation round trip has its
+own conversions without a tree (:mod:`.evaluation`).
+
+Only the message classes are imported (no rclpy): the generated ``deploy_planner_msgs``
+Python package, built by make (tools/build_interfaces.py).
+"""
+from __future__ import annotations
+
+from typing import Any, Callable, Dict, NamedTuple, Optional
+
+from .. import codec
+from .._tree import dumps
+from ..errors import DecodeError
+from ..messages import EvalProblem, EvalRequest, EvalResult
+from . import documents as _d
+from . import evaluation as _e
+
+PACKAGE = "deploy_planner_msgs"
+
+
+class MessageType(NamedTuple):
+    """One top-level message: its document name, type name and tree conversions."""
+
+    document: str
+    name: str          # e.g. "PlanSet"
+    to_message: Callable[[Dict[str, Any]], Any]
+    to_tree: Callable[[Any], Dict[str, Any]]
+
+    @property
+    def ros_type(self) -> str:
+        """``deploy_planner_msgs/msg/<Name>``."""
+        return f"{PACKAGE}/msg/{self.name}"
+
+    @property
+    def cls(self):
+        import deploy_planner_msgs.msg as m
+
+        return getattr(m, self.name)
+
+
+def _problem_msg(d):
+    import deploy_planner_msgs.msg as m
+
+    manifest = codec.decode_tree(_load(d["manifest"]), "manifest")
+    msg = m.EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(codec.encode_doc(manifest)))
+    if d["constraints"]:
+        constraints = codec.decode_tree(_load(d["constraints"]), "constraints")
+        msg.constraints = [_d.constraints_msg(codec.encode_doc(constraints))]
+    return msg
+
+
+def _load(text):
+    from .._tree import parse_json
+
+    return parse_json(text)
+
+
+def _problem_tree(msg):
+    return {"schema": "eval_problem@1", "run_id": str(msg.run_id), "manifest": document_text(msg.manifest),
+            "constraints": document_text(msg.constraints[0]) if len(msg.constraints) else ""}
+
+
+TYPES: Dict[str, MessageType] = {t.document: t for t in (
+    MessageType("manifest", "Manifest", _d.manifest_msg, _d.manifest_tree),
+    MessageType("constraints", "Constraints", _d.constraints_msg, _d.constraints_tree),
+    MessageType("eval_request", "EvalRequest", None, None),
+    MessageType("eval_result", "EvalResult", None, None),
+    MessageType("plan", "PlanSet", _d.plan_set_msg, _d.plan_set_tree),
+    MessageType("select", "Select", _d.select_msg, _d.select_tree),
+    MessageType("timeline", "Timeline", _d.timeline_msg, _d.timeline_tree),
+    MessageType("status", "Status", _d.status_msg, _d.status_tree),
+    MessageType("error", "ErrorReport", _d.error_msg, _d.error_tree),
+    MessageType("cancel", "Cancel", _d.cancel_msg, _d.cancel_tree),
+    MessageType("eval_problem", "EvalProblem", _problem_msg, _problem_tree),
+)}
+_BY_NAME = {t.name: t for t in TYPES.values()}
+
+
+def message_type(msg) -> MessageType:
+    """The MessageType of a message (by its class name; KeyError if not one of ours)."""
+    return _BY_NAME[type(msg).__name__]
+
+
+def to_msg(obj: Any):
+    """The typed message of a domain or wire object (ValueError if a value has no field)."""
+    if isinstance(obj, EvalRequest):
+        return _e.request_msg(obj)
+    if isinstance(obj, EvalResult):
+        return _e.result_msg(obj)
+    tree = codec.encode_doc(obj)
+    name = tree["schema"].split("@", 1)[0]
+    return TYPES[name].to_message(tree)
+
+
+def to_tree(msg, document: Optional[str] = None) -> Dict[str, Any]:
+    """The document tree of a message (``document``: its document name, when the message is
+    not a compiled class, e.g. decoded from a bag); DecodeError for what no tree holds."""
+    t = TYPES[document] if document else message_type(msg)
+    if t.document == "eval_request":
+        return codec.encode_doc(_e.request_from_msg(msg))
+    if t.document == "eval_result":
+        return codec.encode_doc(_e.result_from_msg(msg))
+    return t.to_tree(msg)
+
+
+def document_text(msg, document: Optional[str] = None) -> str:
+    """Canonical JSON of a message's document tree: what the run ids digest, and the raw text
+    of an error report (the message's content in the console's file format)."""
+    try:
+        return dumps(to_tree(msg, document))
+    except DecodeError:
+        return repr(msg)
+
+
+def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None) -> Any:
+    """The domain or wire object of a typed message, checked as its document is; DecodeError
+    naming the message's field. ``expected``: the document name the topic carries."""
+    t = TYPES[document] if document else message_type(msg)
+    if expected is not None and t.document != expected:
+        raise DecodeError("$", f"expected a {TYPES[expected].name} message, got {t.name}")
+    if t.document == "eval_request":
+        return _e.request_from_msg(msg)
+    if t.document == "eval_result":
+        return _e.result_from_msg(msg)
+    try:
+        return codec.decode_tree(t.to_tree(msg), t.document)
+    except DecodeError as exc:
+        exc.path = _d.message_path(exc.path, msg)
+        exc.schema = t.ros_type
+        exc.args = (f"{exc.path}: {exc.reason}",)
+        raise
+
+
+__all__ = ["TYPES", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]
