@@ -1,7 +1,9 @@
 """The topic table of DESIGN.md in one place: names, schema per topic, QoS profiles.
 
 Nodes, the recorder and the tests import it; nothing else states a topic name
-or a QoS. Every payload is JSON in ``std_msgs/msg/String``.
+or a QoS. Every topic carries one deploy_planner_msgs message type (:attr:`Topic.msg_type`);
+recordings made before the typed interface carry the same documents as JSON in
+``std_msgs/msg/String`` (:data:`LEGACY_MSG_TYPE`), which the bag readers still read.
 
 QoS profiles are plain dicts in the form rosbag2 (Jazzy/Kilted, metadata
 version 9) writes into ``offered_qos_profiles``: policy names as strings,
@@ -14,7 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Dict
 
-MSG_TYPE = "std_msgs/msg/String"
+#: The message type of every topic before the typed interface (JSON documents).
+LEGACY_MSG_TYPE = "std_msgs/msg/String"
 
 #: RMW_DURATION_INFINITE as {sec, nsec} (2**63 - 1 ns).
 INFINITE = {"sec": 9223372036, "nsec": 854775807}
@@ -60,6 +63,20 @@ class Topic:
     #: > 0: the nodes' writers keep this many samples for transient-local readers that join late
     #: (the recorder, after a restart); every other reader stays volatile and gets none of them.
     writer_history: int = 0
+
+    @property
+    def msg_type(self) -> str:
+        """The topic's message type, ``deploy_planner_msgs/msg/<Name>``."""
+        from .typed import TYPES
+
+        return TYPES[self.schema].ros_type
+
+    @property
+    def msg_class(self):
+        """The topic's message class (imports deploy_planner_msgs)."""
+        from .typed import TYPES
+
+        return TYPES[self.schema].cls
 
     @property
     def latched(self) -> bool:

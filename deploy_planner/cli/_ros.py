@@ -1,5 +1,9 @@
 """rclpy helpers of the console verbs (up, publish, watch, select, replay): a session node,
-latched publishing that outlives nothing, bounded spinning. Imports rclpy."""
+latched publishing that outlives nothing, bounded spinning. Imports rclpy.
+
+The verbs work on documents as JSON text (the console's file format); the session converts
+at the wire: :meth:`Session.publish` sends a document as its topic's typed message and
+:meth:`Session.subscribe` hands each received message on as its document's JSON text."""
 from __future__ import annotations
 
 import contextlib
@@ -11,9 +15,8 @@ from typing import Callable, Dict, Iterator, List, Optional
 import rclpy
 from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
-from std_msgs.msg import String
-
 from msg_adapters import topics as T
+from msg_adapters import typed
 
 from ..nodes.dds import use_dds_profile
 
@@ -45,7 +48,8 @@ class Session:
                 from ._wait_recorder import RecorderGate
 
                 self._gate = RecorderGate(self.node, self.say)
-            self._pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.writer_qos))
+            self._pubs[topic.name] = self.node.create_publisher(topic.msg_class, topic.name,
+                                                                T.to_rclpy(topic.writer_qos))
             self._created[topic.name] = time.monotonic()
         return self._pubs[topic.name]
 
@@ -90,11 +94,12 @@ class Session:
         profile = dict(topic.qos, depth=depth)
 
         def on_message(m) -> None:
-            if readable(topic, m.data):
-                callback(m.data)
+            text = typed.document_text(m)
+            if readable(topic, text):
+                callback(text)
             else:
                 self.unreadable[topic.name] = self.unreadable.get(topic.name, 0) + 1
-        return self.node.create_subscription(String, topic.name, on_message, T.to_rclpy(profile))
+        return self.node.create_subscription(topic.msg_class, topic.name, on_message, T.to_rclpy(profile))
 
     def spin_until(self, done: Callable[[], bool], timeout_s: float) -> bool:
         """Spin until ``done()`` or the timeout; returns ``done()``."""
@@ -198,9 +203,7 @@ class Session:
                 n, count["n"] = count["n"], pub.get_subscription_count()
                 return n == count["n"] and self.matched_all(topic)
             self.spin_until(_held_for(unchanged, VOLATILE_SETTLE_S), min(ack_timeout_s, 2 * VOLATILE_SETTLE_S))
-        msg = String()
-        msg.data = text
-        pub.publish(msg)
+        pub.publish(message_of(topic, text))
         return pub.wait_for_all_acked(Duration(seconds=ack_timeout_s))
 
     def linger(self, topics: List[T.Topic], timeout_s: float, quiet_s: float = 1.0) -> None:
@@ -263,6 +266,14 @@ def readable(topic: T.Topic, text: str) -> bool:
     except msg_adapters.DecodeError:
         return False
     return True
+
+
+def message_of(topic: T.Topic, text: str):
+    """The typed message of the document ``text`` for ``topic`` (DecodeError if it is not a
+    valid document of the topic's schema: a console sends only what it has checked)."""
+    import msg_adapters
+
+    return typed.to_msg(msg_adapters.decode(text, expected=topic.schema))
 
 
 def _held_for(condition: Callable[[], bool], settle_s: float) -> Callable[[], bool]:

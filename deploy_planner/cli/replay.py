@@ -4,7 +4,10 @@
 /deploy/manifest and /deploy/select in the bag (a killed recorder's file is read
 up to its last complete chunk) are published again with their recorded spacing
 divided by ``R`` (``--rate 0``: back to back), each acknowledged by the live
-readers before the next.
+readers before the next. They go out as the topics' typed messages, whatever the bag holds
+(typed messages, or the JSON documents of recordings made before the typed interface); a
+recorded input that is not a valid document (one the node set rejected when it was recorded)
+has no typed message and is skipped, with a line naming it.
 """
 import sys
 import time
@@ -43,6 +46,9 @@ def main(args) -> int:
     if not msgs:
         print(f"deploy-ops replay: {args.bag} holds no input messages", file=sys.stderr)
         return 1
+    import msg_adapters
+
+    skipped = 0
     with session("deploy_ops_replay") as s:
         if not s.wait_for_node_set(T.MANIFEST, args.wait, args.readers):
             print(f"deploy-ops replay: fewer than {args.readers} node(s) read {T.MANIFEST.name} "
@@ -59,10 +65,18 @@ def main(args) -> int:
                 delay = (m.stamp_ns - t_bag) / 1e9 / args.rate - (time.monotonic() - t_wall)
                 if delay > 0:
                     time.sleep(delay)
-            if not s.publish(T.TOPICS[m.topic], m.text):
+            try:
+                acked = s.publish(T.TOPICS[m.topic], m.text)
+            except msg_adapters.DecodeError as exc:
+                skipped += 1
+                print(f"deploy-ops replay: skipped a {m.topic} message that is not a valid document "
+                      f"({exc.path}: {exc.reason})", file=sys.stderr)
+                continue
+            if not acked:
                 print(f"deploy-ops replay: {m.topic} was not acknowledged by every reader "
                       f"({s.unacknowledged(T.TOPICS[m.topic])})", file=sys.stderr)
                 return 1
         s.linger([T.TOPICS[name] for name in sorted({m.topic for m in msgs})], timeout_s=args.wait)
-    print(f"replayed {len(msgs)} input messages from {args.bag}")
+    extra = f" ({skipped} invalid ones skipped)" if skipped else ""
+    print(f"replayed {len(msgs) - skipped} input messages from {args.bag}{extra}")
     return 0

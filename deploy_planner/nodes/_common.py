@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import hashlib
+import json
 import re
 import sys
 import threading
@@ -11,10 +12,9 @@ from typing import Callable, Iterable, Optional
 import rclpy
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from std_msgs.msg import String
-
 import msg_adapters
 from msg_adapters import topics as T
+from msg_adapters import typed
 
 from .dds import use_dds_profile
 
@@ -47,10 +47,38 @@ def declare(node, name: str, default, description: str, read_only: bool = False,
     return node.get_parameter(name).value
 
 
-def string(text: str) -> String:
-    msg = String()
-    msg.data = text
-    return msg
+def publisher(node, topic: T.Topic):
+    """The node's publisher of ``topic``: its message type, the writers' QoS."""
+    return node.create_publisher(topic.msg_class, topic.name, writer_qos(topic))
+
+
+def subscribe(node, topic: T.Topic, callback, depth: Optional[int] = INPUT_DEPTH, **kwargs):
+    """The node's subscription to ``topic`` (its message type and QoS, the reader queue
+    ``depth``)."""
+    return node.create_subscription(topic.msg_class, topic.name, callback, qos(topic, depth), **kwargs)
+
+
+def publish(pub, obj) -> None:
+    """Publish a domain or wire object as its topic's message (msg_adapters.typed)."""
+    pub.publish(typed.to_msg(obj))
+
+
+def decode(msg, expected: str):
+    """The object of a received message (msg_adapters.typed.from_msg: DecodeError naming the
+    message's field)."""
+    return typed.from_msg(msg, expected)
+
+
+def request_id_of(msg) -> Optional[str]:
+    """The ``request_id`` of a received message (possibly an invalid one), if usable."""
+    rid = str(getattr(msg, "request_id", ""))
+    return msg_adapters.request_id_of('{"request_id": %s}' % json.dumps(rid)) if rid else None
+
+
+def text_of(msg) -> str:
+    """A received message as its document's canonical JSON (run ids digest it; error
+    reports quote it)."""
+    return typed.document_text(msg)
 
 
 def digest(text: str) -> str:
@@ -91,12 +119,14 @@ def run_seed(run_id: str) -> Optional[int]:
 
 def publish_error(node, publisher, exc: msg_adapters.DecodeError, topic: str, raw,
                   request_id: Optional[str] = None) -> None:
-    """One error@2 on /deploy/errors for a rejected input (with the request id of a rejected
-    select or cancel), and a log line."""
+    """One ErrorReport on /deploy/errors for a rejected input (``raw``: its text, or the
+    message itself), with the request id of a rejected select or cancel, and a log line."""
+    if not isinstance(raw, (str, bytes, bytearray, memoryview)):
+        raw = typed.document_text(raw)
     rep = msg_adapters.report(exc, topic, raw, node=node.get_name(), request_id=request_id)
     node.get_logger().warning(f"rejected message on {topic}: {rep.path}: {rep.reason}")
     try:
-        publisher.publish(string(msg_adapters.encode(rep)))
+        publish(publisher, rep)
     except Exception as err:  # noqa: BLE001 - a report that cannot go out must not stop the node
         node.get_logger().error(f"could not publish the error report for {topic}: {err!r}")
 

@@ -25,7 +25,6 @@ from __future__ import annotations
 import collections
 import dataclasses
 import queue
-import re
 import threading
 import time
 from typing import Optional
@@ -33,7 +32,6 @@ from typing import Optional
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from rclpy.subscription_content_filter_options import ContentFilterOptions
-from std_msgs.msg import String
 
 import msg_adapters
 from msg_adapters import topics as T
@@ -43,38 +41,35 @@ from ..routing.problem import DeploymentProblem
 from . import remote
 from ..model import Constraints
 from .direct import DirectReader
-from ._common import (INPUT_DEPTH, declare, digest, parse_run_id, publish_diagnostics, publish_error, qos, run, string,
-                      warm_up_logged, writer_qos)
-
-_REQUEST_ID = re.compile(r'"request_id"\s*:\s*"((?:[^"\\]|\\.){1,256})"')
-
+from ._common import (INPUT_DEPTH, decode, declare, digest, parse_run_id, publish, publish_diagnostics, publish_error,
+                      publisher, qos, run, subscribe, text_of, warm_up_logged)
 
 #: Fast DDS matches a filter's string field on its first 255 bytes only (its filter values are
-#: 255-character strings); the request id and the ``","problem"`` after it must end there.
+#: 255-character strings): the request id must end there.
 FILTER_WINDOW = 255
-#: Longest node name for which they do (test/nodes/test_evaluator.py checks the longest run id).
+#: Longest node name for which it does (test/nodes/test_evaluator.py checks the longest run id).
 FILTER_MAX_NAME = 64
 
 
 def request_filter(name: str) -> Optional[ContentFilterOptions]:
-    """DDS content filter of the requests addressed to evaluator ``name`` or to any (``@*``);
-    None (no filter) for a name longer than :data:`FILTER_MAX_NAME`.
+    """DDS content filter of the requests addressed to evaluator ``name`` or to any (``@*``),
+    on EvalRequest's ``request_id``; None (no filter) for a name longer than
+    :data:`FILTER_MAX_NAME`.
 
-    The planner writes ``{"schema":"eval_request@2","request_id":"...@name","problem":...``:
-    the id ends within :data:`FILTER_WINDOW` bytes. Fast DDS's ``LIKE`` takes ``%`` and ``*``
-    for any run of characters and ``_`` and ``?`` for one (no escape), so ``@*`` is matched as
-    ``@_","problem"`` (the ``"problem"`` after it keeps the schema's ``eval_request@2"`` out),
-    and ``evaluator_1`` also matches ``evaluatorX1``. The filter may thus let through a few
-    requests for others, which :meth:`EvaluatorNode._on_request` still skips (counter
-    ``skipped``); it never drops one of this node's that the planner sends. Fast DDS filters on
-    the writer's side, so a request addressed elsewhere is not sent to this node at all
-    (docs/operations.md, "Evaluation protocol"). A writer that orders the fields otherwise
-    reaches evaluators started with ``filter_requests:=false``.
+    The planner's request ids end in ``@<evaluator>`` or ``@*`` within :data:`FILTER_WINDOW`
+    bytes. Fast DDS's ``LIKE`` takes ``%`` and ``*`` for any run of characters and ``_`` and
+    ``?`` for one (no escape), so ``@*`` is matched as ``@_`` (which also lets through the
+    requests of an evaluator with a one-character name), and ``evaluator_1`` also matches
+    ``evaluatorX1``. The filter may thus let through a few requests for others, which
+    :meth:`EvaluatorNode._on_request` still skips (counter ``skipped``); it never drops one of
+    this node's that the planner sends. Fast DDS filters on the writer's side, so a request
+    addressed elsewhere is not sent to this node at all (docs/operations.md, "Evaluation
+    protocol").
     """
     if len(name) > FILTER_MAX_NAME:
         return None
-    return ContentFilterOptions(filter_expression="data LIKE %0 OR data LIKE %1",
-                                expression_parameters=[f"'%@{name}\"%'", "'%@_\",\"problem\"%'"])
+    return ContentFilterOptions(filter_expression="request_id LIKE %0 OR request_id LIKE %1",
+                                expression_parameters=[f"'%@{name}'", "'%@_'"])
 
 
 class EvaluatorNode(Node):
@@ -93,14 +88,13 @@ class EvaluatorNode(Node):
                                        "ask DDS for only the requests addressed to this node "
                                        "(a content-filtered subscription)")
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.pub_result = self.create_publisher(String, T.EVAL_RESULT.name, writer_qos(T.EVAL_RESULT))
-        self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
-        self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
-        self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
-                                 qos(T.CONSTRAINTS, INPUT_DEPTH))
-        self.create_subscription(String, T.EVAL_PROBLEM.name, self._on_problem, qos(T.EVAL_PROBLEM))
+        self.pub_result = publisher(self, T.EVAL_RESULT)
+        self.pub_errors = publisher(self, T.ERRORS)
+        subscribe(self, T.MANIFEST, self._on_manifest)
+        subscribe(self, T.CONSTRAINTS, self._on_constraints)
+        subscribe(self, T.EVAL_PROBLEM, self._on_problem, depth=None)
         self._requests = DirectReader(
-            self, String, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST, INPUT_DEPTH), self._on_request,
+            self, T.EVAL_REQUEST.msg_class, T.EVAL_REQUEST.name, qos(T.EVAL_REQUEST, INPUT_DEPTH), self._on_request,
             "evaluator-requests",
             content_filter_options=request_filter(self.get_name()) if self.filter_requests else None)
         self.content_filter = self._requests.subscription.is_cft_enabled  # fixed when it is made
@@ -139,24 +133,24 @@ class EvaluatorNode(Node):
             self._docs.notify_all()
         return key
 
-    def _on_manifest(self, msg: String) -> None:
-        key = self._store(self._manifests, msg.data)  # validated when a request needs it
+    def _on_manifest(self, msg) -> None:
+        key = self._store(self._manifests, text_of(msg))  # validated when a request needs it
         if key is None:
             return
         with self._docs:
             latest_constraints = next(reversed(self._constraints))
         self._jobs.put(("prepare", (key, latest_constraints)))
 
-    def _on_constraints(self, msg: String) -> None:
-        self._store(self._constraints, msg.data)
+    def _on_constraints(self, msg) -> None:
+        self._store(self._constraints, text_of(msg))
 
-    def _on_problem(self, msg: String) -> None:
+    def _on_problem(self, msg) -> None:
         """The planner's running run (latched): its documents, as if received on their topics
         (an evaluator started after the console that published them has gone)."""
         try:
-            doc = msg_adapters.decode_eval_problem(msg.data)
+            doc = decode(msg, "eval_problem")
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.EVAL_PROBLEM.name, msg.data)
+            publish_error(self, self.pub_errors, exc, T.EVAL_PROBLEM.name, msg)
             return
         keys = (self._store(self._manifests, doc.manifest), self._store(self._constraints, doc.constraints))
         if None not in keys:
@@ -222,15 +216,14 @@ class EvaluatorNode(Node):
         """Whether this node answers ``request_id`` (addressed to it or to any evaluator)."""
         return remote.request_assignee(request_id) in ("*", self.get_name())
 
-    def _on_request(self, msg: String) -> None:
-        m = _REQUEST_ID.search(msg.data[:4096])
-        if m is not None and not self._mine(m.group(1)):
+    def _on_request(self, msg) -> None:
+        if not self._mine(str(msg.request_id)):
             self.counters["skipped"] += 1
-            return  # addressed to another evaluator: cheap skip without decoding the batch
+            return  # addressed to another evaluator: skipped without decoding the batch
         if self.ready.is_set():
-            self._handle(msg.data, wait=False)
+            self._handle(msg, wait=False)
         else:
-            self._jobs.put(msg.data)
+            self._jobs.put(msg)
 
     def _prepare(self, key) -> None:
         """Build the problem of a (manifest, constraints) pair before its first request."""
@@ -253,34 +246,34 @@ class EvaluatorNode(Node):
             item = self._jobs.get()
             if item is None:
                 return
-            if isinstance(item, tuple):
+            if isinstance(item, tuple):  # ("prepare", key); else an EvalRequest message
                 self._prepare(item[1])
             else:
                 self._handle(item, wait=True)
 
-    def _handle(self, text: str, wait: bool) -> None:
-        """Serve one request, timed; a bad request becomes one error@1, a failure a log line."""
+    def _handle(self, msg, wait: bool) -> None:
+        """Serve one request, timed; a bad request becomes one ErrorReport, a failure a log line."""
         t0 = time.perf_counter()
         try:
-            self._serve(text, wait)
+            self._serve(msg, wait)
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name, text)
+            publish_error(self, self.pub_errors, exc, T.EVAL_REQUEST.name, msg)
         except Exception as exc:  # noqa: BLE001 - one bad batch must not stop the node
             self.get_logger().error(f"evaluation failed: {exc!r}")
         finally:
             with self._stats_lock:
                 self.busy_s += time.perf_counter() - t0
 
-    def _serve(self, text: str, wait: bool) -> None:
+    def _serve(self, msg, wait: bool) -> None:
         """Answer a request. Without ``wait`` (the request reader), a request whose
         problem is not built yet is handed to the worker, which waits for its documents
         (and decodes it again: that path is rare)."""
-        req = msg_adapters.decode_eval_request(text)
+        req = decode(msg, "eval_request")
         if not self._mine(req.request_id):
             return
         problem = self._problem(req.problem.run_id) if wait else self._built(req.problem.run_id)
         if problem is None and not wait:
-            self._jobs.put(text)
+            self._jobs.put(msg)
             return
         if problem is None:
             self.get_logger().warning(f"request {req.request_id}: {self._missing(req.problem.run_id)} "
@@ -293,7 +286,7 @@ class EvaluatorNode(Node):
         res = msg_adapters.EvalResult(request_id=req.request_id, problem=req.problem,
                                       costs=tuple(tuple(c) for c in remote.encode_costs(F)),
                                       evaluator=self.get_name())
-        self.pub_result.publish(string(msg_adapters.encode(res)))
+        publish(self.pub_result, res)
         with self._stats_lock:
             self.n_answered += 1
             self.counters["rows"] += len(req.candidates)

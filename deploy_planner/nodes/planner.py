@@ -41,17 +41,17 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.duration import Duration
 from rclpy.node import Node
-from std_msgs.msg import String
 
 import msg_adapters
 from msg_adapters import topics as T
+from msg_adapters import typed
 
 from ..model import Constraints, ModelError
 from ..planning import optimiser_settings, plan, run_budget
 from . import remote
 from .direct import DirectReader
-from ._common import (INPUT_DEPTH, declare, make_run_id, publish_diagnostics, publish_error, qos, run, string,
-                      warm_up_logged, writer_qos)
+from ._common import (INPUT_DEPTH, decode, declare, make_run_id, publish, publish_diagnostics, publish_error, publisher,
+                      qos, request_id_of, run, subscribe, text_of, warm_up_logged)
 
 POLICIES = ("queue", "cancel_running")
 
@@ -115,22 +115,20 @@ class PlannerNode(Node):
         self.warm = declare(self, "warm_up", True, "load the route kernels at start, before the first run")
         self.warm_up_s = 0.0
 
-        self.pub_plan = self.create_publisher(String, T.PLAN.name, writer_qos(T.PLAN))
-        self.pub_interim = self.create_publisher(String, T.PLAN_INTERIM.name, writer_qos(T.PLAN_INTERIM))
+        self.pub_plan = publisher(self, T.PLAN)
+        self.pub_interim = publisher(self, T.PLAN_INTERIM)
         # deep writer history: the executor's queued statuses of a burst must not push out an
         # unacknowledged terminal status of the worker (keep-last drops the oldest)
-        self.pub_status = self.create_publisher(String, T.STATUS.name, writer_qos(T.STATUS))
-        self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
-        self.pub_request = self.create_publisher(String, T.EVAL_REQUEST.name, writer_qos(T.EVAL_REQUEST))
-        self.pub_problem = self.create_publisher(String, T.EVAL_PROBLEM.name, writer_qos(T.EVAL_PROBLEM))
+        self.pub_status = publisher(self, T.STATUS)
+        self.pub_errors = publisher(self, T.ERRORS)
+        self.pub_request = publisher(self, T.EVAL_REQUEST)
+        self.pub_problem = publisher(self, T.EVAL_PROBLEM)
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # constraints first: when both are ready the executor takes them in creation order
-        self.create_subscription(String, T.CONSTRAINTS.name, self._on_constraints,
-                                 qos(T.CONSTRAINTS, INPUT_DEPTH))
-        self.create_subscription(String, T.MANIFEST.name, self._on_manifest,
-                                 qos(T.MANIFEST, INPUT_DEPTH))
-        self.create_subscription(String, T.CANCEL.name, self._on_cancel, qos(T.CANCEL, INPUT_DEPTH))
-        self._results = DirectReader(self, String, T.EVAL_RESULT.name, qos(T.EVAL_RESULT, INPUT_DEPTH),
+        subscribe(self, T.CONSTRAINTS, self._on_constraints)
+        subscribe(self, T.MANIFEST, self._on_manifest)
+        subscribe(self, T.CANCEL, self._on_cancel)
+        self._results = DirectReader(self, T.EVAL_RESULT.msg_class, T.EVAL_RESULT.name, qos(T.EVAL_RESULT, INPUT_DEPTH),
                                      self._on_result, "planner-results")
         self.create_timer(1.0, self._diagnostics)
 
@@ -157,41 +155,40 @@ class PlannerNode(Node):
         self._results.start()  # last: its handler uses the state built above
 
     # -- inputs ---------------------------------------------------------------------------
-    def _decode_input(self, decode, msg: String, topic: str):
-        """The decoded document, or None after one error@1 naming the field (counted)."""
+    def _decode_input(self, msg, document: str, topic: str):
+        """The decoded document, or None after one ErrorReport naming the field (counted)."""
         try:
-            return decode(msg.data)
+            return decode(msg, document)
         except msg_adapters.DecodeError as exc:
             self.counters["rejected"] += 1
-            publish_error(self, self.pub_errors, exc, topic, msg.data)
+            publish_error(self, self.pub_errors, exc, topic, msg)
             return None
 
-    def _on_constraints(self, msg: String) -> None:
-        constraints = self._decode_input(msg_adapters.decode_constraints, msg, T.CONSTRAINTS.name)
+    def _on_constraints(self, msg) -> None:
+        constraints = self._decode_input(msg, "constraints", T.CONSTRAINTS.name)
         if constraints is None:
             return
         with self._wake:  # for the manifests that follow; queued and running runs keep theirs
-            self._constraints_text, self._constraints = msg.data, constraints
+            self._constraints_text, self._constraints = text_of(msg), constraints
         self.counters["constraints"] += 1
 
-    def _on_manifest(self, msg: String) -> None:
-        manifest = self._decode_input(msg_adapters.decode_manifest, msg, T.MANIFEST.name)
+    def _on_manifest(self, msg) -> None:
+        manifest = self._decode_input(msg, "manifest", T.MANIFEST.name)
         if manifest is None:
             return
         self.counters["manifests"] += 1
-        job = Job(msg.data, manifest, time.monotonic())
+        job = Job(text_of(msg), manifest, time.monotonic())
         self._bind(job)
         self._status(job.run_id, "queued", 0, 0, 0, None, None)  # before the worker can start it
         self._enqueue(job)
 
-    def _on_cancel(self, msg: String) -> None:
+    def _on_cancel(self, msg) -> None:
         """Abort the running run and/or remove queued ones (cancel@1); each ends ``aborted``."""
         try:
-            req = msg_adapters.decode_cancel(msg.data)
+            req = decode(msg, "cancel")
         except msg_adapters.DecodeError as exc:
             self.counters["rejected"] += 1
-            publish_error(self, self.pub_errors, exc, T.CANCEL.name, msg.data,
-                          request_id=msg_adapters.request_id_of(msg.data))
+            publish_error(self, self.pub_errors, exc, T.CANCEL.name, msg, request_id=request_id_of(msg))
             return
         every = req.run_id == "*"
         with self._wake:
@@ -210,9 +207,9 @@ class PlannerNode(Node):
             for job in removed + ([running] if running else []):
                 self._cancel_requests.setdefault(job.run_id, req.request_id)
             if running is not None:  # under the lock: before the worker's "aborted" (_status)
-                self.pub_status.publish(string(msg_adapters.encode(msg_adapters.Status(
+                publish(self.pub_status, msg_adapters.Status(
                     run_id=running.run_id, state="cancelling", generation=0, evaluations=0, front_size=0,
-                    node=self.get_name(), request_id=self._cancel_requests[running.run_id]))))
+                    node=self.get_name(), request_id=self._cancel_requests[running.run_id]))
             self._wake.notify_all()
             queued = len(self._queue)
             current = alive.run_id if alive is not None else None
@@ -220,7 +217,7 @@ class PlannerNode(Node):
             what = "no run is running or queued" if every else f"no running or queued run {req.run_id!r}"
             publish_error(self, self.pub_errors, msg_adapters.DecodeError(
                 "$.run_id", f"{what} (running: {current or 'none'}; queued: {queued})"),
-                T.CANCEL.name, msg.data, request_id=req.request_id)
+                T.CANCEL.name, msg, request_id=req.request_id)
             return
         self.counters["cancelled"] += len(removed) + (running is not None)
         self.get_logger().info(f"cancel {req.request_id}: aborting "
@@ -245,11 +242,11 @@ class PlannerNode(Node):
         for old in dropped:  # executor thread: no waiting for acknowledgements here (bound on arrival)
             self._status(old.run_id, "aborted", 0, 0, 0, None, None, ack=False)
 
-    def _on_result(self, msg: String) -> None:
+    def _on_result(self, msg) -> None:
         try:
-            res = msg_adapters.decode_eval_result(msg.data)
+            res = decode(msg, "eval_result")
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.EVAL_RESULT.name, msg.data)
+            publish_error(self, self.pub_errors, exc, T.EVAL_RESULT.name, msg)
             return
         self.dispatcher.deliver(res.request_id, res.costs, res.evaluator)
 
@@ -264,11 +261,8 @@ class PlannerNode(Node):
                 if not info.node_name.startswith("_")]  # _NODE_NAME_UNKNOWN_: its name not known yet
 
     def _send_request(self, request_id: str, rows) -> None:
-        req = msg_adapters.EvalRequest(
-            request_id=request_id,
-            problem=msg_adapters.ProblemRef(run_id=self._run_id, manifest_id=self._manifest_id),
-            candidates=tuple(tuple(r) for r in rows.tolist()))
-        self.pub_request.publish(string(msg_adapters.encode(req)))
+        self.pub_request.publish(typed.rows_request_msg(
+            request_id, msg_adapters.ProblemRef(run_id=self._run_id, manifest_id=self._manifest_id), rows))
 
     def _local_batch(self, rows):
         return remote.evaluate_rows(self._local_problem, rows)
@@ -340,8 +334,8 @@ class PlannerNode(Node):
         self._run_id, self._manifest_id = job.run_id, job.manifest.id
         self.dispatcher.reset()
         # latched: an evaluator (re)started during the run gets the run's documents from here
-        self.pub_problem.publish(string(msg_adapters.encode(msg_adapters.EvalProblem(
-            run_id=job.run_id, manifest=job.manifest_text, constraints=job.constraints_text or ""))))
+        publish(self.pub_problem, msg_adapters.EvalProblem(
+            run_id=job.run_id, manifest=job.manifest_text, constraints=job.constraints_text or ""))
         if job.cancel.is_set():
             self._status(job.run_id, "aborted", 0, 0, 0, None, None)
             return
@@ -373,9 +367,9 @@ class PlannerNode(Node):
 
         def interim(plans, _progress):
             if not (job.cancel.is_set() or self._stop.is_set()):
-                self.pub_interim.publish(string(msg_adapters.encode(msg_adapters.PlanSet(
+                publish(self.pub_interim, msg_adapters.PlanSet(
                     run_id=job.run_id, manifest_id=job.manifest.id, plans=plans,
-                    body=job.manifest.body, final=False))))
+                    body=job.manifest.body, final=False))
 
         self._status(job.run_id, "running", 0, 0, 0, None, None)
         try:
@@ -399,9 +393,8 @@ class PlannerNode(Node):
             self._status(job.run_id, "aborted", 0 if p is None else p.generation, info.n_evaluations,
                          len(plans), hv, None)
             return
-        doc = msg_adapters.encode(msg_adapters.PlanSet(run_id=job.run_id, manifest_id=job.manifest.id,
-                                                       plans=plans, body=job.manifest.body))
-        self.pub_plan.publish(string(doc))
+        publish(self.pub_plan, msg_adapters.PlanSet(run_id=job.run_id, manifest_id=job.manifest.id,
+                                                    plans=plans, body=job.manifest.body))
         if not self.pub_plan.wait_for_all_acked(Duration(seconds=2.0)):
             self.get_logger().warning(f"run {job.run_id}: the plan was not acknowledged by all "
                                       f"{self.pub_plan.get_subscription_count()} readers within 2 s")
@@ -424,7 +417,7 @@ class PlannerNode(Node):
         st = msg_adapters.Status(run_id=run_id, state=state, generation=int(generation),
                                  evaluations=int(evaluations), front_size=int(front_size),
                                  hypervolume=hv, eta_s=eta, node=self.get_name(), request_id=rid)
-        self.pub_status.publish(string(msg_adapters.encode(st)))
+        publish(self.pub_status, st)
         if ack and state in ("finished", "aborted"):
             self.pub_status.wait_for_all_acked(Duration(seconds=2.0))
 

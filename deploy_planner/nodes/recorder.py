@@ -17,7 +17,7 @@ counts up to its end and its ``split_index``.
 
 Messages are recorded as they came (serialised CDR, never parsed: a hostile
 payload is stored byte for byte and cannot stop the recorder; only a
-manifest's id is read, from its first 64 KiB, without recursion). The
+manifest's id is read: the first field of its CDR bytes). The
 executor does not take them: a thread waits on all the subscriptions
 at once and only hands each message to a queue; a second thread writes the
 queue to the bag (the rosbag2 recorder's design). The subscriptions are
@@ -62,7 +62,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.event_handler import QoSSubscriptionEventType
-from std_msgs.msg import String
 
 from msg_adapters import topics as T
 
@@ -180,6 +179,16 @@ def cdr_text(data: bytes, limit: int = ID_WINDOW) -> str:
     return bytes(data[8:8 + min(max(n - 1, 0), 4 * limit)]).decode("utf-8", "replace")
 
 
+def typed_manifest_id(data: bytes) -> Optional[str]:
+    """The ``id`` of a CDR deploy_planner_msgs/Manifest (its first field, a string: read as
+    :func:`cdr_text` reads a String's data), if it is a usable id (1 to 128 characters, no
+    control character)."""
+    text = cdr_text(data, limit=512)
+    if 1 <= len(text) <= 128 and not any(ord(c) < 32 or ord(c) == 127 for c in text) and "\ufffd" not in text:
+        return text
+    return None
+
+
 class RecorderNode(Node):
     """See the module docstring."""
 
@@ -225,7 +234,7 @@ class RecorderNode(Node):
         self._subs = []
         self._lost_events = []
         for topic in T.TOPICS.values():
-            sub = self.create_subscription(String, topic.name, _unused, reader_qos(topic), raw=True,
+            sub = self.create_subscription(topic.msg_class, topic.name, _unused, reader_qos(topic), raw=True,
                                            callback_group=group)
             self._subs.append((topic.name, sub))
             with sub.handle:
@@ -321,7 +330,7 @@ class RecorderNode(Node):
             self._write(item)
             return
         if topic == T.MANIFEST.name:
-            mid = manifest_id(cdr_text(data))
+            mid = typed_manifest_id(data)
             if mid is not None:
                 self._pending.append(item)
                 self._open(mid)
@@ -367,7 +376,7 @@ class RecorderNode(Node):
                                  custom_data={"recorder": self.get_fully_qualified_name(),
                                               "split_index": str(self.split_index)})
         for topic in T.TOPICS.values():
-            self._writer.add_topic(topic.name, topic.writer_qos)  # what the writers offer
+            self._writer.add_topic(topic.name, topic.writer_qos, msg_type=topic.msg_type)  # what the writers offer
         self._file_start_ns = None
 
     def _split(self) -> None:

@@ -22,7 +22,6 @@ from typing import Optional
 
 import numpy as np
 from rclpy.node import Node
-from std_msgs.msg import String
 
 import msg_adapters
 from msg_adapters import topics as T
@@ -30,7 +29,7 @@ from msg_adapters import topics as T
 from ..astro.epochs import iso_to_jd, jd_to_iso
 from ..routing.pareto import knee_point
 from ..schedule import timeline
-from ._common import INPUT_DEPTH, declare, publish_error, qos, run, string, writer_qos
+from ._common import decode, declare, publish, publish_error, publisher, request_id_of, run, subscribe
 
 ALIASES = {"fastest": "min_duration", "cheapest": "min_propellant", "knee": "knee",
            "min_duration": "min_duration", "min_propellant": "min_propellant"}
@@ -66,31 +65,30 @@ class SchedulerNode(Node):
         self.policy = declare(self, "policy", "knee", "default choice: knee | cheapest | fastest")
         if self.policy not in ALIASES:
             raise ValueError(f"policy must be one of {sorted(ALIASES)}, got {self.policy!r}")
-        self.pub_timeline = self.create_publisher(String, T.TIMELINE.name, writer_qos(T.TIMELINE))
-        self.pub_errors = self.create_publisher(String, T.ERRORS.name, writer_qos(T.ERRORS))
-        self.create_subscription(String, T.MANIFEST.name, self._on_manifest, qos(T.MANIFEST, INPUT_DEPTH))
-        self.create_subscription(String, T.PLAN.name, self._on_plan, qos(T.PLAN, INPUT_DEPTH))
-        self.create_subscription(String, T.PLAN_INTERIM.name, self._on_interim,
-                                 qos(T.PLAN_INTERIM, INPUT_DEPTH))
-        self.create_subscription(String, T.SELECT.name, self._on_select, qos(T.SELECT, INPUT_DEPTH))
+        self.pub_timeline = publisher(self, T.TIMELINE)
+        self.pub_errors = publisher(self, T.ERRORS)
+        subscribe(self, T.MANIFEST, self._on_manifest)
+        subscribe(self, T.PLAN, self._on_plan)
+        subscribe(self, T.PLAN_INTERIM, self._on_interim)
+        subscribe(self, T.SELECT, self._on_select)
         self._manifests = {}
         self._plans: Optional[msg_adapters.PlanSet] = None
         self._selected_early: Optional[str] = None  # run id whose interim front was selected from
 
-    def _on_manifest(self, msg: String) -> None:
+    def _on_manifest(self, msg) -> None:
         try:
-            m = msg_adapters.decode_manifest(msg.data)
+            m = decode(msg, "manifest")
         except msg_adapters.DecodeError:
             return  # the planner reports rejected manifests
         self._manifests[m.id] = m
         while len(self._manifests) > 64:
             self._manifests.pop(next(iter(self._manifests)))
 
-    def _on_plan(self, msg: String) -> None:
+    def _on_plan(self, msg) -> None:
         try:
-            ps = msg_adapters.decode_plan(msg.data)
+            ps = decode(msg, "plan")
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.PLAN.name, msg.data)
+            publish_error(self, self.pub_errors, exc, T.PLAN.name, msg)
             return
         early = self._selected_early == ps.run_id
         self._plans, self._selected_early = ps, None
@@ -103,24 +101,24 @@ class SchedulerNode(Node):
                 self._schedule(choose(ps.plans, self.policy))
             except Exception as exc:  # noqa: BLE001 - a plan that cannot be scheduled must not stop the node
                 publish_error(self, self.pub_errors, msg_adapters.DecodeError("$", f"scheduling failed: {exc!r}"),
-                              T.PLAN.name, msg.data)
+                              T.PLAN.name, msg)
 
-    def _on_interim(self, msg: String) -> None:
+    def _on_interim(self, msg) -> None:
         """An interim front (plan@2, final false) of the running run: kept for selects, not
         scheduled; a final front of the same run already received wins."""
         try:
-            ps = msg_adapters.decode_plan(msg.data)
+            ps = decode(msg, "plan")
         except msg_adapters.DecodeError as exc:
-            publish_error(self, self.pub_errors, exc, T.PLAN_INTERIM.name, msg.data)
+            publish_error(self, self.pub_errors, exc, T.PLAN_INTERIM.name, msg)
             return
         if self._plans is not None and self._plans.run_id == ps.run_id and self._plans.final:
             return
         self._plans = ps
 
-    def _on_select(self, msg: String) -> None:
+    def _on_select(self, msg) -> None:
         try:
             sel = None
-            sel = msg_adapters.decode_select(msg.data)
+            sel = decode(msg, "select")
             ps = self._plans
             if ps is None or not ps.plans:
                 raise msg_adapters.DecodeError("$.run_id", "no plan has been received yet")
@@ -131,8 +129,8 @@ class SchedulerNode(Node):
                 raise msg_adapters.DecodeError("$.plan_index", f"{sel.plan_index} is out of range: "
                                                f"the front holds {len(ps.plans)} plans")
         except msg_adapters.DecodeError as exc:
-            rid = sel.request_id if sel is not None else msg_adapters.request_id_of(msg.data)
-            publish_error(self, self.pub_errors, exc, T.SELECT.name, msg.data, request_id=rid)
+            rid = sel.request_id if sel is not None else request_id_of(msg)
+            publish_error(self, self.pub_errors, exc, T.SELECT.name, msg, request_id=rid)
             return
         index = sel.plan_index if sel.plan_index is not None else choose(ps.plans, sel.policy)
         if not ps.final:
@@ -141,15 +139,14 @@ class SchedulerNode(Node):
             self._schedule(index, sel.request_id)
         except Exception as exc:  # noqa: BLE001 - the selection still gets its one answer
             publish_error(self, self.pub_errors, msg_adapters.DecodeError("$", f"scheduling failed: {exc!r}"),
-                          T.SELECT.name, msg.data, request_id=sel.request_id)
+                          T.SELECT.name, msg, request_id=sel.request_id)
 
     def _schedule(self, index: int, request_id: Optional[str] = None) -> None:
         ps = self._plans
         chosen = ps.plans[index]
         tl = timeline(chosen, start_epoch(chosen, self._manifests.get(ps.manifest_id)), plan_index=index)
-        doc = msg_adapters.encode(msg_adapters.TimelineMessage(run_id=ps.run_id, manifest_id=ps.manifest_id,
-                                                               timeline=tl, request_id=request_id))
-        self.pub_timeline.publish(string(doc))
+        publish(self.pub_timeline, msg_adapters.TimelineMessage(run_id=ps.run_id, manifest_id=ps.manifest_id,
+                                                                timeline=tl, request_id=request_id))
         why = "" if request_id is None else f" for select {request_id}"
         self.get_logger().info(f"run {ps.run_id}: scheduled plan {index}{why} ({len(tl.events)} events)")
 

@@ -23,7 +23,8 @@ def bag_metadata(file_name: str, topics: Iterable[Dict[str, Any]], start_ns: Opt
                  custom_data: Optional[Dict[str, str]] = None) -> Dict[str, Any]:
     """BagMetadata map of a single-file MCAP bag.
 
-    ``topics``: dicts with ``name``, ``qos`` (list of profile dicts) and ``count``.
+    ``topics``: dicts with ``name``, ``qos`` (list of profile dicts), ``count`` and optionally
+    ``type`` and ``type_hash`` (default: std_msgs/msg/String's).
     """
     topics = list(topics)
     count = sum(t["count"] for t in topics)
@@ -37,8 +38,9 @@ def bag_metadata(file_name: str, topics: Iterable[Dict[str, Any]], start_ns: Opt
         "message_count": count,
         "topics_with_message_count": [{
             "topic_metadata": {
-                "name": t["name"], "type": TYPE_NAME, "serialization_format": MESSAGE_ENCODING,
-                "offered_qos_profiles": list(t["qos"]), "type_description_hash": STRING_TYPE_HASH,
+                "name": t["name"], "type": t.get("type", TYPE_NAME), "serialization_format": MESSAGE_ENCODING,
+                "offered_qos_profiles": list(t["qos"]),
+                "type_description_hash": t.get("type_hash", STRING_TYPE_HASH),
             },
             "message_count": t["count"],
         } for t in topics],

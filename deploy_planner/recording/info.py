@@ -87,7 +87,8 @@ def _truncated_info(path: Path, size: int) -> BagInfo:
     for m in found.messages:
         counts[m.topic] = counts.get(m.topic, 0) + 1
     stamps = [m.stamp_ns for m in found.messages]
-    topics = [TopicInfo(t, TYPE_NAME, counts.get(t, 0), q) for t, q in found.topics.items()]
+    topics = [TopicInfo(t, found.types[t].name if t in found.types else TYPE_NAME, counts.get(t, 0), q)
+              for t, q in found.topics.items()]
     return BagInfo(path, size, False, start_ns=min(stamps) if stamps else None,
                    end_ns=max(stamps) if stamps else None, message_count=len(found.messages),
                    topics=topics, custom_data=dict((found.metadata or {}).get("custom_data") or {}),

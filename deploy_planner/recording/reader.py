@@ -16,7 +16,9 @@ from mcap.records import Channel, Chunk, DataEnd, Footer, Message, Metadata, Sch
 from mcap.stream_reader import StreamReader, breakup_chunk
 
 from . import _metadata
-from ._cdr import message_text
+from ._cdr import TYPE_NAME
+from ._decode import MessageDecoder
+from .definitions import Definition
 from ._qos import parse_qos_profiles
 
 
@@ -25,12 +27,14 @@ class BagError(RuntimeError):
 
 
 class BagMessage(NamedTuple):
-    """One recorded message: topic, JSON text, receive stamp [ns], the topic's QoS profile."""
+    """One recorded message: topic, the document's JSON text (a typed message is decoded and
+    written as its document), receive stamp [ns], the topic's QoS profile, its message type."""
 
     topic: str
     text: str
     stamp_ns: int
     qos: Optional[dict]
+    msg_type: str = TYPE_NAME
 
 
 def _channel_qos(channel: Channel) -> Optional[dict]:
@@ -77,13 +81,22 @@ class BagReader:
                 return _metadata.load(m.metadata[_metadata.RECORD_KEY])
         return None
 
+    @property
+    def topic_types(self) -> Dict[str, str]:
+        """Topic name -> its message type."""
+        schemas = self.summary.schemas
+        return {c.topic: schemas[c.schema_id].name if c.schema_id in schemas else TYPE_NAME
+                for c in self.summary.channels.values()}
+
     def __iter__(self) -> Iterator[BagMessage]:
         qos = {}
-        for _schema, channel, message in self._reader.iter_messages(log_time_order=True):
+        decode = MessageDecoder()
+        for schema, channel, message in self._reader.iter_messages(log_time_order=True):
             if channel.id not in qos:
                 qos[channel.id] = _channel_qos(channel)
-            yield BagMessage(channel.topic, message_text(message.data), message.log_time,
-                             qos[channel.id])
+            name = schema.name if schema is not None else TYPE_NAME
+            yield BagMessage(channel.topic, decode(name, schema.data if schema else b"", message.data),
+                             message.log_time, qos[channel.id], name)
 
     def close(self) -> None:
         self._file.close()
@@ -108,6 +121,8 @@ class ScanResult:
     #: the serialised data of each of ``messages`` (as recorded: recover() copies it byte for byte)
     raw: List[bytes] = field(default_factory=list)
     topics: Dict[str, Optional[dict]] = field(default_factory=dict)
+    #: topic -> the definition its channel's schema holds (recover() writes it again)
+    types: Dict[str, Definition] = field(default_factory=dict)
     metadata: Optional[dict] = None
     complete: bool = False
     stopped: str = ""
@@ -124,19 +139,29 @@ def scan(path: Union[str, Path]) -> ScanResult:
     channels: Dict[int, Channel] = {}
     qos: Dict[int, Optional[dict]] = {}
 
+    schemas: Dict[int, Schema] = {}
+    decode = MessageDecoder()
+
     def take(rec):
         if isinstance(rec, Schema):
+            schemas[rec.id] = rec
             return
         if isinstance(rec, Channel):
             channels[rec.id] = rec
             qos[rec.id] = _channel_qos(rec)
             result.topics.setdefault(rec.topic, qos[rec.id])
+            s = schemas.get(rec.schema_id)
+            if s is not None:
+                result.types.setdefault(rec.topic, Definition(
+                    s.name, s.data.decode("utf-8", "replace"), rec.metadata.get("topic_type_hash", "")))
         elif isinstance(rec, Message):
             ch = channels.get(rec.channel_id)
             if ch is None:
                 raise BagError(f"message on unknown channel {rec.channel_id}")
-            result.messages.append(BagMessage(ch.topic, message_text(rec.data), rec.log_time,
-                                              qos[rec.channel_id]))
+            s = schemas.get(ch.schema_id)
+            name = s.name if s is not None else TYPE_NAME
+            result.messages.append(BagMessage(ch.topic, decode(name, s.data if s else b"", rec.data),
+                                              rec.log_time, qos[rec.channel_id], name))
             result.raw.append(bytes(rec.data))
 
     with open(path, "rb") as f:
@@ -193,7 +218,8 @@ def recover(src: Union[str, Path], dst: Union[str, Path], **writer_options) -> S
     custom = (found.metadata or {}).get("custom_data") or {}
     with BagWriter(dst, custom_data=custom, flush_interval_s=None, **writer_options) as out:
         for topic, q in found.topics.items():
-            out.add_topic(topic, q)
+            d = found.types.get(topic)
+            out.add_topic(topic, q, msg_type=d.name if d else TYPE_NAME, type_definition=d)
         for m, data in zip(found.messages, found.raw):
             out.write_serialized(m.topic, data, m.stamp_ns)
     return found

@@ -1,7 +1,7 @@
 """MCAP bag writer in the rosbag2 layout, without rosbag2.
 
-Profile ``ros2``; one schema ``std_msgs/msg/String`` (``ros2msg``, the .msg
-text); channels with message encoding ``cdr`` and the metadata rosbag2_storage_mcap
+Profile ``ros2``; one schema per message type (``ros2msg``: the type's .msg text and its
+dependencies, :mod:`.definitions`); channels with message encoding ``cdr`` and the metadata rosbag2_storage_mcap
 writes (``offered_qos_profiles``, ``topic_type_hash``); zstd chunks (or lz4, or none); message
 indexes, statistics and summary; on close a ``rosbag2`` metadata record.
 
@@ -24,8 +24,8 @@ from typing import Dict, Optional, Union
 from mcap.writer import CompressionType, Writer
 
 from . import _metadata
-from ._cdr import (MESSAGE_ENCODING, SCHEMA_ENCODING, STRING_MSG, STRING_TYPE_HASH, TYPE_NAME,
-                   serialize_string)
+from ._cdr import MESSAGE_ENCODING, SCHEMA_ENCODING, TYPE_NAME, serialize_string
+from .definitions import Definition, definition
 from ._qos import dump_qos_profiles
 
 #: Default chunk size [bytes of uncompressed records]: small, so little is lost on a crash.
@@ -68,10 +68,11 @@ def _library() -> str:
 
 
 class BagWriter:
-    """Write JSON documents carried in std_msgs/String to one MCAP file.
+    """Write ROS 2 messages (CDR) to one MCAP file.
 
-    ``BagWriter(path)``, then :meth:`add_topic` per topic, :meth:`write` per
-    message, :meth:`close` (or use it as a context manager). The file must
+    ``BagWriter(path)``, then :meth:`add_topic` per topic (its message type: a
+    deploy_planner_msgs type, or std_msgs/msg/String for JSON documents), :meth:`write` or
+    :meth:`write_serialized` per message, :meth:`close` (or use it as a context manager). The file must
     not exist yet. ``custom_data`` (str -> str) goes into the rosbag2 metadata.
     ``compression``: the chunks' compression, a key of :data:`COMPRESSIONS`.
     """
@@ -88,8 +89,8 @@ class BagWriter:
         self._writer = Writer(_WriteThrough(self._raw), chunk_size=chunk_size,
                               compression=COMPRESSIONS[compression])
         self._writer.start(profile="ros2", library=_library())
-        self._schema_id = self._writer.register_schema(TYPE_NAME, SCHEMA_ENCODING,
-                                                       STRING_MSG.encode("utf-8"))
+        self._schemas: Dict[str, int] = {}
+        self._types: Dict[str, Definition] = {}
         self._channels: Dict[str, int] = {}
         self._qos: Dict[str, dict] = {}
         self._counts: Dict[str, int] = {}
@@ -103,8 +104,11 @@ class BagWriter:
 
     # -- topics and messages -------------------------------------------------------------
 
-    def add_topic(self, name: str, qos: Optional[dict] = None) -> None:
-        """Add a topic; ``qos`` is a profile dict (default: the one of msg_adapters.topics)."""
+    def add_topic(self, name: str, qos: Optional[dict] = None, msg_type: str = TYPE_NAME,
+                  type_definition: Optional[Definition] = None) -> None:
+        """Add a topic; ``qos`` is a profile dict (default: the one of msg_adapters.topics);
+        ``msg_type`` its message type (``pkg/msg/Type``), whose definition is read from the
+        installed package unless ``type_definition`` gives it (e.g. copied from another bag)."""
         if name in self._channels:
             raise ValueError(f"topic {name!r} already added")
         if qos is None:
@@ -113,10 +117,13 @@ class BagWriter:
             if name not in TOPICS:
                 raise KeyError(f"topic {name!r} is not in msg_adapters.topics; give its qos")
             qos = TOPICS[name].qos
-        meta = {"offered_qos_profiles": dump_qos_profiles([qos]),
-                "topic_type_hash": STRING_TYPE_HASH}
+        d = type_definition or definition(msg_type)
+        if d.name not in self._schemas:
+            self._schemas[d.name] = self._writer.register_schema(d.name, SCHEMA_ENCODING, d.text.encode("utf-8"))
+        meta = {"offered_qos_profiles": dump_qos_profiles([qos]), "topic_type_hash": d.type_hash}
         self._channels[name] = self._writer.register_channel(name, MESSAGE_ENCODING,
-                                                             self._schema_id, meta)
+                                                             self._schemas[d.name], meta)
+        self._types[name] = d
         self._qos[name] = dict(qos)
         self._counts[name] = 0
 
@@ -129,8 +136,8 @@ class BagWriter:
 
     def write_serialized(self, topic: str, cdr: bytes, stamp_ns: int,
                          publish_ns: Optional[int] = None) -> None:
-        """Record a message as received: ``cdr`` is a serialised std_msgs/String (e.g. an
-        rclpy ``raw=True`` subscription's bytes), stored as-is, whatever its text holds."""
+        """Record a message as received: ``cdr`` is a serialised message of the topic's type
+        (e.g. an rclpy ``raw=True`` subscription's bytes), stored as-is, whatever it holds."""
         if self._closed:
             raise ValueError("bag is closed")
         try:
@@ -178,7 +185,8 @@ class BagWriter:
         """The rosbag2 BagMetadata of what has been written so far."""
         return _metadata.bag_metadata(
             self.path.name,
-            ({"name": n, "qos": [self._qos[n]], "count": self._counts[n]} for n in self._channels),
+            ({"name": n, "qos": [self._qos[n]], "count": self._counts[n], "type": self._types[n].name,
+              "type_hash": self._types[n].type_hash} for n in self._channels),
             self._start, self._end, ros_distro=self._distro, custom_data=self._custom)
 
     def close(self) -> None:

@@ -17,7 +17,7 @@ from typing import Any, Callable, Dict, NamedTuple, Optional
 from .. import codec
 from .._tree import dumps
 from ..errors import DecodeError
-from ..messages import EvalProblem, EvalRequest, EvalResult
+from ..messages import EvalRequest, EvalResult
 from . import documents as _d
 from . import evaluation as _e
 
@@ -45,13 +45,14 @@ class MessageType(NamedTuple):
 
 
 def _problem_msg(d):
+    """EvalProblem of eval_problem@1, whose texts are those of :func:`document_text` (the
+    planner's received documents): their trees are turned into messages as they are, so that
+    the evaluators digest the very texts the run id was made of."""
     import deploy_planner_msgs.msg as m
 
-    manifest = codec.decode_tree(_load(d["manifest"]), "manifest")
-    msg = m.EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(codec.encode_doc(manifest)))
+    msg = m.EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(_load(d["manifest"])))
     if d["constraints"]:
-        constraints = codec.decode_tree(_load(d["constraints"]), "constraints")
-        msg.constraints = [_d.constraints_msg(codec.encode_doc(constraints))]
+        msg.constraints = [_d.constraints_msg(_load(d["constraints"]))]
     return msg
 
 
@@ -137,4 +138,6 @@ def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None
         raise
 
 
-__all__ = ["TYPES", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]
+rows_request_msg = _e.rows_request_msg
+
+__all__ = ["TYPES", "rows_request_msg", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]

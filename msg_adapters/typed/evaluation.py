@@ -57,14 +57,20 @@ def _problem(msg) -> ProblemRef:
 
 def request_msg(r: EvalRequest):
     """EvalRequest message of a request (ValueError for a ragged or non-finite matrix)."""
-    a = np.asarray(r.candidates, dtype=np.float64)
+    return rows_request_msg(r.request_id, r.problem, r.candidates, r.want_legs)
+
+
+def rows_request_msg(request_id: str, problem: ProblemRef, rows, want_legs: bool = False):
+    """EvalRequest message of the n x k candidate matrix ``rows`` (any array-like; ValueError
+    for a ragged or non-finite one), without building an :class:`EvalRequest` first."""
+    a = np.asarray(rows, dtype=np.float64)
     if a.ndim != 2:
         raise ValueError(f"a candidate matrix must be n x k, got shape {a.shape}")
     if not np.isfinite(a).all():
         raise ValueError("a candidate matrix must hold finite numbers only")
-    return _msg().EvalRequest(request_id=r.request_id, problem=_problem_msg(r.problem),
+    return _msg().EvalRequest(request_id=request_id, problem=_problem_msg(problem),
                               n_candidates=a.shape[0], width=a.shape[1], candidates=_float64s(a),
-                              want_legs=bool(r.want_legs))
+                              want_legs=bool(want_legs))
 
 
 def request_from_msg(msg) -> EvalRequest:

@@ -1,14 +1,15 @@
-"""The test process's own rclpy node: records every /deploy/* message, publishes with acks."""
+"""The test process's own rclpy node: records every /deploy/* message (as its document's JSON
+text), publishes with acks (a document's text as the topic's typed message, or a message)."""
 import json
 import time
 
 import rclpy
 from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
-from std_msgs.msg import String
 
 from deploy_planner.nodes.dds import use_dds_profile
 from msg_adapters import topics as T
+from msg_adapters import typed
 
 
 class Probe:
@@ -23,8 +24,9 @@ class Probe:
         self.pubs = {}
         for topic in T.TOPICS.values():
             profile = T.to_rclpy(dict(topic.qos, depth=10000))
-            self.node.create_subscription(String, topic.name,
-                                          lambda m, n=topic.name: self.got[n].append(m.data), profile)
+            self.node.create_subscription(topic.msg_class, topic.name,
+                                          lambda m, n=topic.name: self.got[n].append(typed.document_text(m)),
+                                          profile)
 
     def docs(self, topic):
         return [json.loads(t) for t in self.got[topic]]
@@ -43,7 +45,8 @@ class Probe:
 
     def publisher(self, topic):
         if topic.name not in self.pubs:
-            self.pubs[topic.name] = self.node.create_publisher(String, topic.name, T.to_rclpy(topic.writer_qos))
+            self.pubs[topic.name] = self.node.create_publisher(topic.msg_class, topic.name,
+                                                               T.to_rclpy(topic.writer_qos))
         return self.pubs[topic.name]
 
     def wait_readers(self, topic, node_names, timeout_s=30.0):
@@ -74,10 +77,13 @@ class Probe:
         return self.gate.wait([(topic, self.publisher(topic))], since, spin_once, limit_s)
 
     def publish(self, topic, text, ack_s=10.0, ack=True):
+        """Publish ``text`` (a valid document of the topic: its typed message) or a message."""
         pub = self.publisher(topic)
-        msg = String()
-        msg.data = text
-        pub.publish(msg)
+        if isinstance(text, str):
+            from deploy_planner.cli._ros import message_of
+
+            text = message_of(topic, text)
+        pub.publish(text)
         if ack:
             assert pub.wait_for_all_acked(Duration(seconds=ack_s)), f"no ack on {topic.name}"
         self.executor.spin_once(timeout_sec=0)

@@ -1,0 +1,60 @@
+"""Recorded message bytes -> the document's JSON text, whatever the message type.
+
+A std_msgs/msg/String holds the JSON document itself (the recordings made before the typed
+interface). A deploy_planner_msgs message is decoded with the definition the bag stores
+(mcap-ros2-support builds the type from it, so a bag of an older interface version reads
+without that version installed) and written as its document's canonical JSON
+(:func:`msg_adapters.typed.document_text`). Any other type, or bytes that do not decode,
+give a text that no decoder accepts, with the reason in it.
+"""
+from __future__ import annotations
+
+from typing import Callable, Dict, Optional, Tuple
+
+from ._cdr import TYPE_NAME, message_text
+
+_PREFIX = "deploy_planner_msgs/msg/"
+
+
+def _documents() -> Dict[str, str]:
+    from msg_adapters.typed import TYPES
+
+    return {t.name: t.document for t in TYPES.values()}
+
+
+class MessageDecoder:
+    """``decoder(schema_name, schema_text, data) -> text``, caching one decoder per schema."""
+
+    def __init__(self):
+        self._cache: Dict[Tuple[str, bytes], Callable[[bytes], str]] = {}
+
+    def __call__(self, schema_name: Optional[str], schema_data: bytes, data: bytes) -> str:
+        key = (schema_name or TYPE_NAME, bytes(schema_data or b""))
+        fn = self._cache.get(key)
+        if fn is None:
+            fn = self._cache[key] = self._make(*key)
+        return fn(data)
+
+    @staticmethod
+    def _make(name: str, schema_data: bytes) -> Callable[[bytes], str]:
+        if name == TYPE_NAME:
+            return message_text
+        short = name[len(_PREFIX):] if name.startswith(_PREFIX) else None
+        document = _documents().get(short) if short else None
+        if document is None:
+            return lambda data: f"(a {name} message: not a deploy_planner document)"
+        from mcap.records import Schema
+        from mcap_ros2.decoder import DecoderFactory
+
+        from msg_adapters.typed import document_text
+
+        decode = DecoderFactory().decoder_for("cdr", Schema(id=0, name=name, encoding="ros2msg", data=schema_data))
+
+        def text(data: bytes) -> str:
+            try:
+                obj = decode(bytes(data))
+            except Exception as exc:  # noqa: BLE001 - a malformed record is reported, not raised
+                return f"(a {name} message that does not decode: {type(exc).__name__}: {exc})"
+            return document_text(obj, document)
+
+        return text
