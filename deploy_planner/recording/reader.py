@@ -129,11 +129,12 @@ class ScanResult:
     valid_bytes: int = 0
 
 
-def scan(path: Union[str, Path]) -> ScanResult:
+def scan(path: Union[str, Path], texts: bool = True) -> ScanResult:
     """Scan a possibly truncated bag from the start; keep every complete chunk.
 
     Stops at the first record that cannot be read in full (or whose chunk CRC
-    fails): everything before it is returned. Messages come in file order.
+    fails): everything before it is returned. Messages come in file order; with
+    ``texts=False`` their text is "" (``raw`` holds their bytes: no decoding).
     """
     result = ScanResult()
     channels: Dict[int, Channel] = {}
@@ -160,7 +161,8 @@ def scan(path: Union[str, Path]) -> ScanResult:
                 raise BagError(f"message on unknown channel {rec.channel_id}")
             s = schemas.get(ch.schema_id)
             name = s.name if s is not None else TYPE_NAME
-            result.messages.append(BagMessage(ch.topic, decode(name, s.data if s else b"", rec.data),
+            text = decode(name, s.data if s else b"", rec.data) if texts else ""
+            result.messages.append(BagMessage(ch.topic, text,
                                               rec.log_time, qos[rec.channel_id], name))
             result.raw.append(bytes(rec.data))
 

@@ -12,6 +12,7 @@ Python package, built by make (tools/build_interfaces.py).
 """
 from __future__ import annotations
 
+import json
 from typing import Any, Callable, Dict, NamedTuple, Optional
 
 from .. import codec
@@ -50,10 +51,20 @@ def _problem_msg(d):
     the evaluators digest the very texts the run id was made of."""
     import deploy_planner_msgs.msg as m
 
-    msg = m.EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(_load(d["manifest"])))
+    msg = m.EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(_valid_tree(d["manifest"], "manifest")))
     if d["constraints"]:
-        msg.constraints = [_d.constraints_msg(_load(d["constraints"]))]
+        msg.constraints = [_d.constraints_msg(_valid_tree(d["constraints"], "constraints"))]
     return msg
+
+
+def _valid_tree(text: str, document: str) -> Dict[str, Any]:
+    tree = _load(text)
+    try:
+        codec.decode_tree(tree, document)
+    except DecodeError as exc:
+        raise ValueError(f"eval_problem's {document} is not a valid {document} document "
+                         f"({exc.path}: {exc.reason}); an EvalProblem carries a {TYPES[document].name}") from None
+    return tree
 
 
 def _load(text):
@@ -112,11 +123,25 @@ def to_tree(msg, document: Optional[str] = None) -> Dict[str, Any]:
 
 def document_text(msg, document: Optional[str] = None) -> str:
     """Canonical JSON of a message's document tree: what the run ids digest, and the raw text
-    of an error report (the message's content in the console's file format)."""
+    of an error report (the message's content in the console's file format). Never raises: a
+    tree with non-finite numbers is written with NaN/Infinity (no document decodes from it),
+    and a message no tree holds as its ``repr``."""
     try:
-        return dumps(to_tree(msg, document))
-    except DecodeError:
-        return repr(msg)
+        tree = to_tree(msg, document)
+    except (DecodeError, RecursionError, MemoryError):
+        return _short_repr(msg)
+    try:
+        return dumps(tree)
+    except ValueError:
+        return json.dumps(tree, allow_nan=True, ensure_ascii=False, separators=(",", ":"))
+    except (RecursionError, MemoryError):
+        return _short_repr(msg)
+
+
+def _short_repr(msg, limit: int = 65536) -> str:
+    """``repr(msg)``, at most about ``limit`` characters (a message can hold 100 MB)."""
+    text = repr(msg)
+    return text if len(text) <= limit else text[:limit] + "..."
 
 
 def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None) -> Any:

@@ -10,7 +10,11 @@ from __future__ import annotations
 import math
 from typing import Any, Dict, List
 
+from .._tree import MAX_DEPTH
 from ..errors import DecodeError
+
+#: Most levels of a setting name: the document's nesting limit less the levels above the settings.
+MAX_LEVELS = MAX_DEPTH - 2
 
 NOT_SET, BOOL, INTEGER, DOUBLE, STRING = 0, 1, 2, 3, 4
 BYTE_ARRAY, BOOL_ARRAY, INTEGER_ARRAY, DOUBLE_ARRAY, STRING_ARRAY = 5, 6, 7, 8, 9
@@ -95,7 +99,10 @@ def from_parameters(path: str, params) -> Dict[str, Any]:
     levels = set()
     for k, p in enumerate(params):
         name = str(p.name)
-        keys = name.split(".")
+        keys = name.split(".", MAX_LEVELS)
+        if len(keys) > MAX_LEVELS:
+            raise DecodeError(f"{path}[{k}].name", f"setting name {name[:64]!r}... has more than "
+                              f"{MAX_LEVELS} levels")
         if not all(keys):
             raise DecodeError(f"{path}[{k}].name", f"{name[:64]!r} is not a dotted setting name")
         node = tree
@@ -110,13 +117,3 @@ def from_parameters(path: str, params) -> Dict[str, Any]:
             raise DecodeError(f"{path}[{k}].name", f"setting {name[:64]!r} is {what}")
         node[keys[-1]] = _value(f"{path}[{k}]", p.value)
     return tree
-
-
-def parameter_index(params, dotted: str):
-    """Index of the parameter named ``dotted`` or of the deepest one above it, or None."""
-    best, best_len = None, -1
-    for k, p in enumerate(params):
-        name = str(p.name)
-        if (dotted == name or dotted.startswith(name + ".")) and len(name) > best_len:
-            best, best_len = k, len(name)
-    return best

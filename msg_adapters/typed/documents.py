@@ -359,8 +359,9 @@ _SEGMENT = re.compile(r"\.([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]|\[(\"(?:[^\"\\]|\\.
 def message_path(tree_path: str, msg=None) -> str:
     """The message-field path of a tree path (``$.satellites[2].orbit.a`` ->
     ``$.satellites[2].orbit.a_du``); keys of named lists (max_release_days, leg durations and
-    variables) become indices when ``msg`` is given; a setting of the constraints' optimiser
-    becomes ``$.optimiser[k]`` (the parameter of that name, or of the level above it)."""
+    variables) become indices when ``msg`` is given. A setting of the constraints' optimiser
+    keeps its dotted name (``$.optimiser.mopso.n_particles``: the parameter named
+    ``mopso.n_particles``, or a setting under it), which says more than its index."""
     if not tree_path.startswith("$"):
         return tree_path
     parts: list = []
@@ -372,9 +373,8 @@ def message_path(tree_path: str, msg=None) -> str:
         key, index, quoted = m.groups()
         parts.append(key if key is not None else int(index) if index is not None else json.loads(quoted))
         pos = m.end()
-    if parts and parts[0] == "optimiser" and msg is not None and hasattr(msg, "optimiser") and len(parts) > 1:
-        k = _parameters.parameter_index(msg.optimiser, ".".join(str(p) for p in parts[1:]))
-        return "$.optimiser" if k is None else f"$.optimiser[{k}]"
+    if parts and parts[0] == "optimiser":
+        return tree_path
     out, node = ["$"], msg
     for j, p in enumerate(parts):
         if isinstance(p, int):

@@ -2,8 +2,9 @@
 
 ``sec`` counts POSIX seconds (no leap seconds) from 1970-01-01T00:00:00Z and may be negative;
 ``nanosec`` is in [0, 1e9). The text written back is UTC with a ``Z`` and the fraction of a
-second without trailing zeros (none when whole): ``2026-01-01T02:00:00+02:00`` comes back as
-``2026-01-01T00:00:00Z``, the same instant.
+second in milliseconds, as the planner writes its epochs (``deploy_planner.astro.epochs.
+jd_to_iso``), or in micro- or nanoseconds when the instant needs them:
+``2026-01-01T02:00:00+02:00`` comes back as ``2026-01-01T00:00:00.000Z``, the same instant.
 """
 from __future__ import annotations
 
@@ -55,5 +56,6 @@ def sec_nsec_to_iso(sec: int, nsec: int) -> str:
     d = _dt.date.fromordinal(ordinal)
     h, rem = divmod(sod, 3600)
     m, s = divmod(rem, 60)
-    frac = f".{nsec:09d}".rstrip("0") if nsec else ""
+    frac = f".{nsec // 1_000_000:03d}" if nsec % 1_000_000 == 0 else (
+        f".{nsec // 1000:06d}" if nsec % 1000 == 0 else f".{nsec:09d}")
     return f"{d.year:04d}-{d.month:02d}-{d.day:02d}T{h:02d}:{m:02d}:{s:02d}{frac}Z"

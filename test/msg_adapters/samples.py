@@ -64,7 +64,7 @@ _SAMPLES = {
                  "events": [
                      {"kind": "burn", "start": "2026-01-01T00:00:00.000Z",
                       "end": "2026-01-01T00:10:00.000Z", "satellite_id": None,
-                      "details": {"dv_km_s": 0.05}},
+                      "details": {"dv": 0.05, "part": "transfer_1"}},
                      {"kind": "drift_wait", "start": "2026-01-01T00:10:00.000Z",
                       "end": "2026-01-31T00:00:00.000Z", "satellite_id": None, "details": {}},
                      {"kind": "release", "start": "2026-01-31T00:00:00.000Z",

@@ -7,12 +7,16 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from std_msgs.msg import String
 
-from deploy_planner.nodes._common import string
 from deploy_planner.nodes.dds import use_dds_profile
 from deploy_planner.nodes import direct
 from deploy_planner.nodes.direct import DirectReader
 
 TOPIC = "/deploy_test/direct"
+
+
+def string(text):
+    """A std_msgs/String: DirectReader reads any message type."""
+    return String(data=text)
 
 
 @pytest.fixture

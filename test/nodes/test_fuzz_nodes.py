@@ -1,40 +1,45 @@
 """One hostile corpus into every input topic of every node process; every node keeps serving.
 
-The corpus (:func:`corpus`): nesting 10,000 deep, a 50 MB string, documents past the 16 MiB
-limit, invalid UTF-8 and a lone surrogate, NaN, a 5,000-digit integer, a malformed CDR
-String, empty and non-JSON text, and mutants of the valid samples made by the mutators of
-test/msg_adapters/test_fuzz.py. It goes to every /deploy/* topic (the union of the inputs of
-the planner, evaluator, scheduler and recorder) while all four run as processes. Then:
-each node is alive; each rejection a node reports is on /deploy/errors (one per document:
-planner - manifest, constraints, eval results; scheduler - plans, selections; evaluator -
-requests; and a valid plan it cannot schedule); a valid manifest is planned through the evaluator, its timeline made and a
-selection answered; the recorder's bag holds every message sent, byte for byte, and every
-message the test's probe received, and reports no loss.
+The corpus (:func:`corpus`), per topic, of typed messages: the topic's message at its defaults,
+a 20 MB string, an array of 100,000 elements, a setting name 10,000 levels deep (constraints),
+and mutants of the sample message (test/msg_adapters/typed_mutants.py: NaN and infinities,
+negative and huge numbers, out-of-range enums and integers, control characters, repeated ids,
+emptied and grown arrays); and of raw CDR: a message cut short, garbage after a valid
+encapsulation header, and invalid UTF-8 in a string field. It goes to every /deploy/* topic
+(the union of the inputs of the planner, evaluator, scheduler and recorder) while all four run
+as processes. Then: each node is alive; each rejection a node reports is on /deploy/errors
+(one per message: planner - manifest, constraints, eval results; scheduler - plans,
+selections; evaluator - requests; and a valid plan it cannot schedule); a valid manifest is
+planned through the evaluator, its timeline made and a selection answered; the recorder's bag
+holds every message sent (raw CDR byte for byte) and every message the test's probe received,
+and reports no loss.
 
-A malformed CDR String is dropped by the middleware of the decoding nodes before any callback
-(rclpy takes nothing), so only the recorder sees it; it is recorded as it came.
+CDR that does not decode is dropped by the middleware of the decoding nodes before any
+callback (rclpy takes nothing), so only the recorder sees it; it is recorded as it came.
+Invalid UTF-8 reaches the callbacks with U+FFFD in its place.
 """
 import json
 import random
-import struct
 import time
 from collections import Counter
 
 import pytest
+from rclpy.serialization import deserialize_message, serialize_message
 
 import msg_adapters
 from deploy_planner.nodes import remote
-from deploy_planner.nodes.evaluator import _REQUEST_ID
-from deploy_planner.recording import BagReader
+from deploy_planner.recording.reader import scan
 from msg_adapters import topics as T
+from msg_adapters import typed
 
-from ..msg_adapters.samples import NAMES, sample
-from ..msg_adapters.test_fuzz import mutate_text, mutate_tree
+from ..msg_adapters.typed_mutants import copy, rejected_mutants, rejection, valid_message
 from .helpers import scenario, texts
 
 DEEP = 10_000
-BIG = 16 * 1024 * 1024 + 16  # past msg_adapters' MAX_DOCUMENT_CHARS
-HUGE = 50_000_000
+HUGE = 20_000_000  # on /deploy/manifest; BIG on the others
+BIG = 1_000_000
+MANY = 100_000  # satellites of a manifest; FEW elements of the other arrays
+FEW = 20_000
 N_MUTANTS = 12
 #: (node, topic) pairs whose rejections the node reports on /deploy/errors, one each.
 REPORTED = {("planner", T.MANIFEST.name), ("planner", T.CONSTRAINTS.name),
@@ -42,65 +47,141 @@ REPORTED = {("planner", T.MANIFEST.name), ("planner", T.CONSTRAINTS.name),
             ("scheduler", T.SELECT.name), ("evaluator", T.EVAL_REQUEST.name)}
 
 
-def cdr(data: bytes) -> bytes:
-    """A serialised std_msgs/String holding ``data`` (any bytes)."""
-    return b"\x00\x01\x00\x00" + struct.pack("<I", len(data) + 1) + data + b"\x00"
+def _first_string(msg):
+    """(owner, name) of the first string field of ``msg`` at any depth (depth first)."""
+    for name, kind in msg.get_fields_and_field_types().items():
+        if kind == "string":
+            return msg, name
+        value = getattr(msg, name)
+        if kind.startswith("sequence<") and "/" in kind and len(value):
+            value = value[0]
+        if hasattr(value, "get_fields_and_field_types"):
+            found = _first_string(value)
+            if found:
+                return found
+    return None
+
+
+def _huge_string(msg):
+    m = copy(msg)
+    if isinstance(m, T.MANIFEST.msg_class):
+        m.satellites[0].id = "x" * HUGE
+    else:
+        owner, name = _first_string(m)
+        setattr(owner, name, "x" * BIG)
+    return m
+
+
+def _many(msg):
+    """``msg`` with its largest array grown to MANY (a manifest's satellites; more than the
+    most candidates of a request) or FEW elements (None if it has none)."""
+    m = copy(msg)
+    if isinstance(m, T.EVAL_REQUEST.msg_class):
+        m.n_candidates, m.width = MANY + 1, 1
+        m.candidates = [0.5] * (MANY + 1)
+        return m
+    n = MANY if isinstance(m, T.MANIFEST.msg_class) else FEW
+    arrays = [(name, list(getattr(m, name))) for name, kind in m.get_fields_and_field_types().items()
+              if kind.startswith("sequence<") and "," not in kind and len(getattr(m, name))]
+    if not arrays:
+        return None
+    name, items = max(arrays, key=lambda a: len(a[1]))
+    setattr(m, name, (items * (n // len(items) + 1))[:n])
+    return m
+
+
+def _deep_setting(msg):
+    from rcl_interfaces.msg import Parameter, ParameterValue
+
+    m = copy(msg)
+    m.optimiser = [Parameter(name="a." * DEEP + "b", value=ParameterValue(type=2, integer_value=1))]
+    return m
+
+
+def _bad_utf8(msg):
+    """CDR of ``msg`` with invalid UTF-8 in its first string."""
+    m = copy(msg)
+    owner, name = _first_string(m)
+    setattr(owner, name, "UTF8MARK")
+    return serialize_message(m).replace(b"UTF8MARK", b"\xff\xfe\xc3bad!!")
+
+
+def _reaches_callbacks(item) -> bool:
+    """Whether a subscriber takes ``item`` (a message, or raw CDR that decodes)."""
+    return not isinstance(item, bytes) or _taken(item) is not None
+
+
+def _taken(item):
+    """What a subscriber's callback gets for the raw CDR ``item`` (None: dropped)."""
+    return _TAKEN.get(item)
+
+
+_TAKEN = {}
 
 
 def corpus(topic: T.Topic, rng: random.Random):
-    """Hostile payloads for ``topic``: str (published as a String) or bytes (raw CDR)."""
-    s = f"{topic.schema}@1"
-    items = [
-        "[" * DEEP + "]" * DEEP,
-        '{"a":' * DEEP + "0" + "}" * DEEP,
-        f'{{"schema":"{s}","id":"deep","request_id":"fuzz@*","x":' + "[" * DEEP + "]" * DEEP + "}",
-        f'{{"schema":"{s}","id":"nan","x":NaN}}',
-        f'{{"schema":"{s}","n":' + "9" * 5000 + "}",
-        f'{{"schema":"{s}","id":"\\ud800"}}',
-        cdr(f'{{"schema":"{s}","id":"'.encode() + b'\xff\xfe\xc3"}'),
-        b"\x00\x01\x00\x00" + struct.pack("<I", 0xFFFFFFF0) + b"ab\x00",  # malformed CDR
-        "", "null", "not json", f'{{"schema":"{s}","id":"a","id":"b"}}',
-        f'{{"schema":"{s}","pad":"' + "x" * BIG + '"}',
-    ]
-    if topic is T.MANIFEST:
-        items.append("x" * HUGE)
-    names = [n for n in NAMES if n.split("@")[0] == topic.schema] or NAMES
-    while len(items) < 13 + N_MUTANTS + (topic is T.MANIFEST):
-        doc = sample(rng.choice(names))
-        for _ in range(rng.choice([1, 2, 3])):
-            doc = mutate_tree(rng, doc)
-        text = json.dumps(doc, allow_nan=True)
-        if rng.random() < 0.3:
-            text = mutate_text(rng, text)
-        if isinstance(text, bytes):
-            text = cdr(text)
-        if not _rejected(topic, text):
-            continue
-        items.append(text)
+    """Hostile items for ``topic``: messages, or bytes (raw CDR). Every item a decoding node
+    takes is one the adapters reject."""
+    base = valid_message(topic.schema)
+    items = [topic.msg_class(), _huge_string(base)]
+    many = _many(base)
+    if many is not None:
+        items.append(many)
+    if topic is T.CONSTRAINTS:
+        items.append(_deep_setting(base))
+    good = serialize_message(base)
+    raw = [good[:len(good) // 2], b"\x00\x01\x00\x00" + bytes(rng.randrange(256) for _ in range(64)),
+           _bad_utf8(base)]
+    for data in raw:
+        try:
+            _TAKEN[data] = deserialize_message(data, topic.msg_class)
+        except Exception:  # noqa: BLE001 - dropped by the readers' middleware
+            _TAKEN[data] = None
+    items += raw
+    items += [m for m, _ in rejected_mutants(rng, base, topic.schema, N_MUTANTS)]
+    kept = []
     for item in items:
-        assert item is items[7] or _rejected(topic, item), item[:80]
-    return items
+        taken = _taken(item) if isinstance(item, bytes) else item
+        if taken is None or rejection(taken, topic.schema) is not None:
+            kept.append(item)
+    return kept
 
 
-def _rejected(topic, item) -> bool:
-    data = item[8:-1] if isinstance(item, bytes) else item
+def _key(data: bytes, topic: T.Topic):
+    """What identifies recorded CDR: the message it decodes to (its repr), else the bytes,
+    padded with zeros to a multiple of 4 as Fast DDS sends them between processes. (Not the
+    bytes of a message: the serialiser leaves its alignment padding uninitialised, so one
+    message can go out as different bytes.)"""
     try:
-        msg_adapters.decode(data, expected=topic.schema)
-    except msg_adapters.DecodeError:
-        return True
-    return False
+        return repr(deserialize_message(data, topic.msg_class))
+    except Exception:  # noqa: BLE001 - CDR that does not decode: recorded as it came
+        return bytes(data) + b"\x00" * (-len(data) % 4)
 
 
-def _received_as_text(item) -> str:
-    """The text rclpy hands a callback for ``item`` (invalid UTF-8 replaced)."""
-    return item[8:-1].decode("utf-8", "replace") if isinstance(item, bytes) else item
-
-
-def _evaluator_reports(text: str) -> bool:
+def _evaluator_reports(msg) -> bool:
     """Whether the evaluator decodes (and so reports) a request: it skips those addressed to
     another evaluator without decoding them."""
-    m = _REQUEST_ID.search(text[:4096])
-    return m is None or remote.request_assignee(m.group(1)) in ("*", "evaluator")
+    return remote.request_assignee(str(msg.request_id)) in ("*", "evaluator")
+
+
+def _marker_message(topic: T.Topic, marker: str):
+    """A rejected message of ``topic`` whose error report's raw text holds ``marker``."""
+    m = copy(valid_message(topic.schema))
+    if topic is T.MANIFEST:
+        m.id, m.satellites = marker, []
+    elif topic is T.CONSTRAINTS:
+        m.penalty_factor = 0.0
+        m.max_release_days[0].satellite_id = marker
+    elif topic is T.EVAL_REQUEST:
+        m.request_id, m.n_candidates = marker + "@*", 0
+    elif topic is T.EVAL_RESULT:
+        m.request_id, m.propellant_kg = marker, []
+    elif topic is T.PLAN:
+        m.run_id, m.body = marker, "moon"
+    elif topic is T.SELECT:
+        m.run_id = marker
+    assert rejection(m, topic.schema) is not None or topic is T.SELECT
+    return m
 
 
 class Docs:
@@ -144,7 +225,7 @@ def _recorder_matched(probe, diag, topics):
                for t in topics)
 
 
-@pytest.mark.timeout(180)
+@pytest.mark.timeout(240)
 def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
     from diagnostic_msgs.msg import DiagnosticArray
 
@@ -160,6 +241,11 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
         lambda arr: diag.extend({kv.key: kv.value for kv in st.values} for st in arr.status
                                 if st.name.endswith("/recorder")), 50)
     topics = list(T.TOPICS.values())
+    raw_seen = {name: [] for name in T.TOPICS}  # what the probe took, as CDR
+    for topic in topics:
+        probe.node.create_subscription(topic.msg_class, topic.name,
+                                       lambda data, n=topic.name: raw_seen[n].append(bytes(data)),
+                                       T.to_rclpy(dict(topic.qos, depth=10000)), raw=True)
     readers = {T.MANIFEST.name: ["planner", "evaluator", "scheduler", "recorder"],
                T.CONSTRAINTS.name: ["planner", "evaluator", "recorder"],
                T.EVAL_RESULT.name: ["planner", "recorder"], T.EVAL_REQUEST.name: ["evaluator", "recorder"],
@@ -177,12 +263,11 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
         marker = f"marker for {node}"
 
         def reported():
-            return any(e.node == node and e.topic == name and e.raw.startswith(marker)
-                       for e in docs.errors())
+            return any(e.node == node and e.topic == name and marker in e.raw for e in docs.errors())
         deadline = time.monotonic() + 60
         while not reported():
             assert time.monotonic() < deadline, f"{node} never reported a rejection on {name}"
-            probe.publish(topic, f"{marker} {time.monotonic()}")
+            probe.publish(topic, _marker_message(topic, f"{marker} {time.monotonic():.3f}"))
             probe.spin_for(0.3)
     errors_before = len(docs.errors())
 
@@ -201,10 +286,10 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
             sent[topic.name].append(item)
     # a valid plan that cannot be scheduled (a 30-million-day drift: the date overflows) once
     # stopped the scheduler (OverflowError in the executor); now an error on /deploy/plan
-    doc = sample("plan")
-    doc["plans"][0]["releases"][0]["leg"]["durations"]["drift_wait"] = 3e7
-    unschedulable = json.dumps(doc)
-    msg_adapters.decode_plan(unschedulable)
+    unschedulable = copy(valid_message("plan"))
+    unschedulable.plans[0].releases[0].leg.durations[1].duration_d = 3e7
+    assert unschedulable.plans[0].releases[0].leg.durations[1].name == "drift_wait"
+    assert rejection(unschedulable, "plan") is None
     probe.publish(T.PLAN, unschedulable)
     sent[T.PLAN.name].append(unschedulable)
     print(f"corpus of {sum(map(len, sent.values()))} messages sent in {time.monotonic() - t0:.1f} s")
@@ -214,8 +299,8 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
     expected = Counter()
     for node, name in REPORTED:
         for item in sent[name]:
-            text = _received_as_text(item)
-            if item is not sent[name][7] and (node != "evaluator" or _evaluator_reports(text)):
+            taken = _taken(item) if isinstance(item, bytes) else item
+            if taken is not None and (node != "evaluator" or _evaluator_reports(taken)):
                 expected[node, name] += 1  # the unschedulable plan is reported too
 
     def got_errors():
@@ -236,7 +321,7 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
                for d in docs(T.EVAL_RESULT.name) if isinstance(d, dict)), "the evaluator answered"
     probe.spin_until(lambda: any(d.get("run_id") == run_id for d in docs(T.TIMELINE.name)), 30,
                      "its timeline")
-    sel = msg_adapters.encode(msg_adapters.Selection(run_id=run_id, plan_index=0, request_id="fuzz-select"))
+    sel = typed.to_msg(msg_adapters.Selection(run_id=run_id, plan_index=0, request_id="fuzz-select"))
     probe.publish(T.SELECT, sel)
     sent[T.SELECT.name].append(sel)
     probe.spin_until(lambda: any(d.get("request_id") == "fuzz-select" for d in docs(T.TIMELINE.name)),
@@ -246,20 +331,16 @@ def test_every_node_survives_the_hostile_corpus(nodes, probe, tmp_path):
         assert proc.poll() is None, f"{name} exited: {nodes.log(name)[-2000:]}"
 
     assert nodes.stop("recorder", timeout=60) == 0
-    with BagReader(bag) as reader:
-        recorded = {t.name: Counter() for t in topics}
-        for m in reader:
-            recorded[m.topic][m.text] += 1
-        custom = reader.metadata()["custom_data"]
+    found = scan(bag, texts=False)
+    assert found.complete
+    recorded = {name: Counter() for name in T.TOPICS}
+    for m, data in zip(found.messages, found.raw):
+        recorded[m.topic][_key(data, T.TOPICS[m.topic])] += 1
     for topic in topics:
-        want = Counter(_received_as_text(i) if not (isinstance(i, bytes) and i is sent[topic.name][7])
-                       else i[8:].split(b"\x00", 1)[0].decode("utf-8", "replace") for i in sent[topic.name])
+        want = Counter(_key(i, topic) if isinstance(i, bytes) else repr(i) for i in sent[topic.name])
         missing = want - recorded[topic.name]
         assert not missing, (topic.name, [k[:80] for k in missing])
-        # rclpy hands a callback the text up to its first NUL (a C string); the bag holds all of it
-        as_taken = Counter()
-        for text, n in recorded[topic.name].items():
-            as_taken[text.split("\x00", 1)[0]] += n
-        seen = Counter(probe.got[topic.name]) - as_taken
+        seen = Counter(_key(d, topic) for d in raw_seen[topic.name]) - recorded[topic.name]
         assert not seen, (topic.name, [k[:80] for k in seen])
+    custom = found.metadata["custom_data"]
     assert custom["messages_lost"] == "0", custom

@@ -6,41 +6,74 @@ import pytest
 
 import msg_adapters
 from msg_adapters import topics as T
+from msg_adapters import typed
 
 from .helpers import scenario, texts
 
 
+def _set(path, value):
+    """An edit of a typed message: ``path`` of attributes and indices, the last one set."""
+    def edit(msg):
+        owner = msg
+        for p in path[:-1]:
+            owner = owner[p] if isinstance(p, int) else getattr(owner, p)
+        if isinstance(path[-1], int):
+            owner[path[-1]] = value
+        else:
+            setattr(owner, path[-1], value)
+    return edit
+
+
+def _append_first_satellite(msg):
+    msg.satellites = list(msg.satellites) + [msg.satellites[0]]
+
+
+def _bogus_setting(msg):
+    from rcl_interfaces.msg import Parameter, ParameterValue
+
+    msg.optimiser = list(msg.optimiser) + [Parameter(name="bogus", value=ParameterValue(type=1, bool_value=True))]
+
+
+#: (topic, edit of the scenario's message, the path of the field the adapters name)
+EDITS = [
+    (T.MANIFEST, _set(["start_epoch", "nanosec"], 2_000_000_000), "$.start_epoch"),
+    (T.MANIFEST, _set(["vehicle", "isp_s"], -1.0), "$.vehicle.isp_s"),
+    (T.MANIFEST, _set(["satellites", 0, "orbit", "e"], 1.5), "$.satellites[0].orbit.e"),
+    (T.MANIFEST, _set(["satellites", 1, "mass_kg"], float("nan")), "$.satellites[1].mass_kg"),
+    (T.MANIFEST, _set(["vehicle", "propulsion"], 9), "$.vehicle.propulsion"),
+    (T.MANIFEST, _set(["start_orbit", "a_du"], 0.5), "$.start_orbit.a_du"),
+    (T.MANIFEST, _append_first_satellite, None),
+    (T.MANIFEST, _set(["body"], "moon"), "$.body"),
+    (T.CONSTRAINTS, _set(["penalty_factor"], 0.0), "$.penalty_factor"),
+    (T.CONSTRAINTS, _set(["max_mission_days"], [-1.0]), "$.max_mission_days"),
+    (T.CONSTRAINTS, _bogus_setting, "$.optimiser.bogus"),
+]
+
+
 def hostile(n):
-    """n rejected (topic, text) pairs derived from valid documents, and their expected paths."""
+    """n rejected (topic, message, expected path) of the scenario's typed messages, one hostile
+    field each (the paths name the messages' fields: units in their names), or a message
+    left at its defaults."""
+    from msg_adapters import typed
+
+    from ..msg_adapters.typed_mutants import copy, rejection
+
     m, c = scenario(4, 1)
-    mdoc, cdoc = json.loads(msg_adapters.encode(m)), json.loads(msg_adapters.encode(c))
-    edits = [
-        lambda d: d.pop("start_epoch"), lambda d: d.update(extra=1),
-        lambda d: d["vehicle"].update(isp=-1), lambda d: d["satellites"][0]["orbit"].update(e=1.5),
-        lambda d: d["satellites"][1].update(mass="5"), lambda d: d.update(schema="manifest@9"),
-        lambda d: d["start_orbit"].update(a=0.5), lambda d: d["satellites"].append(d["satellites"][0]),
-    ]
-    cedits = [lambda d: d.update(penalty_factor=0), lambda d: d.update(max_mission_days="x"),
-              lambda d: d.update(bogus=True)]
+    base = {T.MANIFEST.name: typed.to_msg(m), T.CONSTRAINTS.name: typed.to_msg(c)}
     out = []
     for k in range(n):
-        if k % 5 == 4:
-            topic, text = T.MANIFEST, "{not json" + str(k)
-        elif k % 5 == 3:
-            d = json.loads(json.dumps(cdoc))
-            cedits[k % len(cedits)](d)
-            topic, text = T.CONSTRAINTS, json.dumps(d)
+        if k % 6 == 5:
+            topic, msg, path = T.MANIFEST, T.MANIFEST.msg_class(), "$.satellites"
         else:
-            d = json.loads(json.dumps(mdoc))
-            edits[k % len(edits)](d)
-            d["id"] = f"hostile-{k}"
-            topic, text = T.MANIFEST, json.dumps(d)
-        try:
-            msg_adapters.decode(text, expected=topic.schema)
-        except msg_adapters.DecodeError as exc:
-            out.append((topic, text, exc.path))
-            continue
-        raise AssertionError(f"edit {k} left a valid document")
+            topic, edit, path = EDITS[k % len(EDITS)]
+            msg = copy(base[topic.name])
+            edit(msg)
+            if topic is T.MANIFEST:
+                msg.id = f"hostile-{k}"
+            path = path or f"$.satellites[{len(msg.satellites) - 1}].id"
+        exc = rejection(msg, topic.schema)
+        assert exc is not None and exc.path == path, (k, path, exc)
+        out.append((topic, msg, path))
     return out
 
 
@@ -53,8 +86,8 @@ def _start_planner(nodes, probe, **params):
 def _check_hostile(nodes, probe, n):
     _start_planner(nodes, probe, remote_evaluation=False)
     cases = hostile(n)
-    for topic, text, _ in cases:
-        probe.publish(topic, text)
+    for topic, msg, _ in cases:
+        probe.publish(topic, msg)
     probe.spin_until(lambda: len(probe.got[T.ERRORS.name]) >= len(cases), 60, "one error per document")
     probe.spin_for(0.5)
     errors = probe.docs(T.ERRORS.name)
@@ -62,7 +95,7 @@ def _check_hostile(nodes, probe, n):
     # one error per document, naming its field (order across topics is not guaranteed)
     from collections import Counter
     assert Counter((e["topic"], e["path"], e["raw"]) for e in errors) == \
-        Counter((t.name, path, text[:1024]) for t, text, path in cases)
+        Counter((t.name, path, typed.document_text(msg)[:1024]) for t, msg, path in cases)
     assert {e["node"] for e in errors} == {"planner"}
     _still_plans(probe, "after-hostile")
 
@@ -76,6 +109,13 @@ def _still_plans(probe, manifest_id, timeout_s=60):
                      timeout_s, f"a plan of {manifest_id}")
 
 
+def _unchecked_constraints(tree):
+    """The Constraints message of a constraints tree, without the checks (a bad setting)."""
+    from msg_adapters.typed.documents import constraints_msg
+
+    return constraints_msg(tree)
+
+
 @pytest.mark.timeout(120)
 def test_bad_optimiser_settings_are_errors_of_the_constraints(nodes, probe):
     """Issue 13: a bad optimiser setting comes back on /deploy/errors as an error of
@@ -86,9 +126,9 @@ def test_bad_optimiser_settings_are_errors_of_the_constraints(nodes, probe):
     errors = lambda: probe.docs(T.ERRORS.name)  # noqa: E731
     m, c = scenario(4, 1, manifest_id="bad-optimiser")
     cdoc = json.loads(msg_adapters.encode(c))
-    for value, got in ((-5, "-5"), (2.5, "2.5"), ("abc", "'abc'")):
+    for value, got in ((-5, "-5"), (2.5, "2.5"), ("abc", "'abc'")):  # integer, double, string parameters
         cdoc["optimiser"]["mopso"]["n_particles"] = value
-        probe.publish(T.CONSTRAINTS, json.dumps(cdoc))
+        probe.publish(T.CONSTRAINTS, _unchecked_constraints(cdoc))
     probe.spin_until(lambda: len(errors()) >= 3, 30, "three errors of the constraints")
     assert [(e["topic"], e["path"], e["reason"]) for e in errors()] == [
         (T.CONSTRAINTS.name, "$.optimiser.mopso.n_particles", f"must be an integer from 1 to 10000, got {got}")
@@ -100,7 +140,8 @@ def test_bad_optimiser_settings_are_errors_of_the_constraints(nodes, probe):
     probe.publish(T.MANIFEST, msg_adapters.encode(m))
     probe.spin_until(lambda: len(errors()) >= 4, 60, "the error of the run")
     e = errors()[3]
-    assert (e["topic"], e["path"], e["raw"]) == (T.CONSTRAINTS.name, "$.optimiser.leg_variables.a_d", ctext)
+    sent = typed.document_text(typed.to_msg(msg_adapters.decode(ctext)))
+    assert (e["topic"], e["path"], e["raw"]) == (T.CONSTRAINTS.name, "$.optimiser.leg_variables.a_d", sent)
     assert e["reason"].startswith("lower bound 0.5 DU (3189.1 km) is not above the earth's surface")
     probe.spin_until(lambda: any(d["state"] == "aborted" for d in probe.docs(T.STATUS.name)), 30,
                      "the run aborted")
@@ -121,49 +162,37 @@ def test_hostile_documents_large(nodes, probe):
 
 
 def fuzzed(n, seed=20261213):
-    """n fuzzed manifest/constraints texts that the adapters reject: (topic, text, path).
+    """n fuzzed Manifest/Constraints messages that the adapters reject: (topic, message, path).
 
-    The mutators of test/msg_adapters/test_fuzz.py applied to the scenario's documents;
-    accepted mutants (valid documents) and byte strings (not a std_msgs/String) are skipped."""
+    The mutators of test/msg_adapters/typed_mutants.py (1 to 3 hostile fields each) applied
+    to the scenario's messages; accepted mutants are skipped."""
     import random
 
-    from ..msg_adapters.test_fuzz import mutate_text, mutate_tree
+    from ..msg_adapters.typed_mutants import rejected_mutants
 
     rng = random.Random(seed)
     m, c = scenario(4, 1)
-    base = {T.MANIFEST.name: json.loads(msg_adapters.encode(m)),
-            T.CONSTRAINTS.name: json.loads(msg_adapters.encode(c))}
-    out = []
-    while len(out) < n:
-        topic = T.MANIFEST if rng.random() < 0.7 else T.CONSTRAINTS
-        doc = json.loads(json.dumps(base[topic.name]))
-        for _ in range(rng.choice([1, 1, 2, 3])):
-            doc = mutate_tree(rng, doc)
-        text = json.dumps(doc, allow_nan=True)
-        if rng.random() < 0.25:
-            text = mutate_text(rng, text)
-        if not isinstance(text, str):  # json.dumps escapes the rest to ASCII
-            continue
-        try:
-            msg_adapters.decode(text, expected=topic.schema)
-        except msg_adapters.DecodeError as exc:
-            out.append((topic, text, exc.path))
+    n_manifests = sum(rng.random() < 0.7 for _ in range(n))
+    out = [(T.MANIFEST, msg, exc.path) for msg, exc in rejected_mutants(rng, typed.to_msg(m), "manifest", n_manifests)]
+    out += [(T.CONSTRAINTS, msg, exc.path)
+            for msg, exc in rejected_mutants(rng, typed.to_msg(c), "constraints", n - n_manifests)]
+    rng.shuffle(out)
     return out
 
 
 @pytest.mark.timeout(600)
 @pytest.mark.parametrize("n_docs", [2_000, pytest.param(10_000, marks=pytest.mark.validate)])
 def test_fuzzed_documents_each_get_one_error(nodes, probe, n_docs):
-    """Fuzzed inputs through the live planner (2,000 in make test, 10,000 in make validate): one
-    error@1 each, naming the field the adapters name, and the planner still plans a valid
+    """Fuzzed typed inputs through the live planner (2,000 in make test, 10,000 in make validate):
+    one ErrorReport each, naming the field the adapters name, and the planner still plans a valid
     manifest afterwards."""
     _start_planner(nodes, probe, remote_evaluation=False)
     cases = fuzzed(n_docs)
-    for k, (topic, text, _) in enumerate(cases):
+    for k, (topic, msg, _) in enumerate(cases):
         # at most 250 unanswered (the planner's input queues hold 1000): a test of answers,
         # not of throughput
         probe.spin_until(lambda: k - len(probe.got[T.ERRORS.name]) < 250, 60, "the planner to keep up")
-        probe.publish(topic, text)
+        probe.publish(topic, msg)
     probe.spin_until(lambda: len(probe.got[T.ERRORS.name]) >= len(cases), 120, "one error per document")
     probe.spin_for(0.5)
     errors = probe.docs(T.ERRORS.name)
