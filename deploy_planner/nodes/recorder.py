@@ -51,7 +51,6 @@ import collections
 import contextlib
 import json
 import queue
-import re
 import struct
 import threading
 import time
@@ -124,51 +123,6 @@ class LossCounter:
     @property
     def total(self) -> int:
         return sum(self.lost.values())
-
-
-#: A JSON string, terminated (group 1 is the closing quote) or not (a string without its
-#: closing quote within the window), or a structural character. Matching an unterminated
-#: string to the window's end once, instead of failing and retrying at each later quote, keeps
-#: the scan linear: '{' + '"\\' * 32000 took about 30 s with a pattern that required the quote.
-_TOKEN = re.compile(r'"[^"\\]*(?:\\.[^"\\]*)*(")?|[{}\[\]:,]')
-
-
-def manifest_id(text: str, window: int = ID_WINDOW) -> Optional[str]:
-    """The top-level ``"id"`` string of a JSON object in the first ``window`` characters of
-    ``text``, or None; nothing is parsed but that string (no recursion, bounded work)."""
-    depth = 0
-    key_next = False
-    key: Optional[str] = None
-    for m in _TOKEN.finditer(text, 0, min(len(text), window)):
-        tok = m.group()
-        c = tok[0]
-        if c == '"' and m.group(1) is None:
-            return None  # unterminated within the window
-        if c in "{[":
-            if depth == 0 and c != "{":
-                return None
-            depth += 1
-            key_next = depth == 1
-            key = None
-        elif c in "}]":
-            depth -= 1
-            if depth <= 0:
-                return None
-        elif depth != 1:
-            continue
-        elif c == ",":
-            key_next, key = True, None
-        elif c == ":":
-            pass
-        elif key_next:
-            key, key_next = tok, False
-        elif key == '"id"':
-            try:
-                value = json.loads(tok)
-            except ValueError:
-                return None
-            return value if isinstance(value, str) and value else None
-    return None
 
 
 def cdr_text(data: bytes, limit: int = ID_WINDOW) -> str:

@@ -92,6 +92,8 @@ TYPES: Dict[str, MessageType] = {t.document: t for t in (
     MessageType("eval_problem", "EvalProblem", _problem_msg, _problem_tree),
 )}
 _BY_NAME = {t.name: t for t in TYPES.values()}
+#: ``deploy_planner_msgs/msg/<Name>`` -> its document name
+DOCUMENT_OF = {t.ros_type: t.document for t in TYPES.values()}
 
 
 def message_type(msg) -> MessageType:
@@ -165,4 +167,4 @@ def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None
 
 rows_request_msg = _e.rows_request_msg
 
-__all__ = ["TYPES", "rows_request_msg", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]
+__all__ = ["DOCUMENT_OF", "TYPES", "rows_request_msg", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]

@@ -77,7 +77,8 @@ class Probe:
         return self.gate.wait([(topic, self.publisher(topic))], since, spin_once, limit_s)
 
     def publish(self, topic, text, ack_s=10.0, ack=True):
-        """Publish ``text`` (a valid document of the topic: its typed message) or a message."""
+        """Publish ``text`` (a valid document of the topic: its typed message) or a message;
+        returns the message."""
         pub = self.publisher(topic)
         if isinstance(text, str):
             from deploy_planner.cli._ros import message_of
@@ -87,6 +88,7 @@ class Probe:
         if ack:
             assert pub.wait_for_all_acked(Duration(seconds=ack_s)), f"no ack on {topic.name}"
         self.executor.spin_once(timeout_sec=0)
+        return text
 
     def close(self):
         self.executor.shutdown(timeout_sec=1.0)

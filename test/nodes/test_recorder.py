@@ -11,50 +11,56 @@ from rclpy.duration import Duration
 from rosbags.highlevel import AnyReader
 
 import msg_adapters
-from deploy_planner.nodes.recorder import LossCounter, cdr_text, manifest_id
+from deploy_planner.nodes.recorder import LossCounter, cdr_text, typed_manifest_id
 from deploy_planner.recording import BagReader, read_truncated
 from msg_adapters import topics as T
+from msg_adapters import typed
+
+from deploy_planner.cli._ros import message_of
 
 from .helpers import scenario, texts
 
 
 def _read(path):
+    """(topic, document text) of every message, read by rosbags from the bag alone (no type
+    registered: the definitions the bag holds)."""
     with AnyReader([path]) as reader:
-        return [(c.topic, reader.deserialize(raw, c.msgtype).data)
+        return [(c.topic, typed.document_text(reader.deserialize(raw, c.msgtype), typed.DOCUMENT_OF[c.msgtype]))
                 for c, _, raw in reader.messages()]
 
 
 def _status(k, pad=""):
-    return json.dumps({"schema": "status@1", "run_id": "r", "state": "running", "generation": k,
-                       "evaluations": 0, "front_size": 0, "pad": pad})
+    """A Status message (its ``node`` padded: the recorder stores any message)."""
+    return T.STATUS.msg_class(run_id="r", state="running", generation=k, node=pad)
+
+
+def _payload(topic, k, pad):
+    """A message of ``topic`` about ``pad`` bytes long whose document text is unique."""
+    if topic is T.STATUS:
+        return _status(k, "x" * pad)
+    if topic is T.EVAL_REQUEST:
+        n = max(1, pad // 8)
+        return typed.rows_request_msg(f"r{k}", msg_adapters.ProblemRef("r", "load"), [[0.5] * n])
+    return T.ERRORS.msg_class(topic="/t", path="$", reason="x" * pad, raw=str(k))
+
+
+def _text(msg):
+    return typed.document_text(msg)
 
 
 # -- the pure parts ----------------------------------------------------------------------------
 
-def test_manifest_id_reads_the_top_level_id_only():
-    m, _ = texts(*scenario(4, 1, manifest_id="run a"))
-    assert manifest_id(m) == "run a"
-    assert manifest_id('{"satellites": [{"id": "sat-1"}], "id": "top"}') == "top"
-    assert manifest_id('{"satellites": [{"id": "sat-1"}]}') is None
-    assert manifest_id('{"x": "\\"id\\": \\"no\\"", "id": "yes"}') == "yes"
-    assert manifest_id('{"id": 3}') is None and manifest_id('{"id": ""}') is None
-    assert manifest_id('["id", "x"]') is None and manifest_id("not json") is None
+def test_manifest_id_is_the_first_field_of_the_cdr():
+    from rclpy.serialization import serialize_message
 
-
-def test_manifest_id_of_hostile_text_is_bounded():
-    """Nesting 10,000 deep once stopped the recorder (RecursionError from json.loads)."""
-    deep = '{"schema": "manifest@1", "x": ' + "[" * 40_000 + "]" * 40_000 + ', "id": "late"}'
-    assert manifest_id(deep) is None  # the id is past the 64 KiB window
-    assert manifest_id('{"id": "early", "x": ' + "[" * 10_000 + "]" * 10_000 + "}") == "early"
-    assert manifest_id("[" * 100_000) is None
-    assert manifest_id('{"a":' * 100_000) is None
-    # unterminated strings: one match to the window's end (the pattern that required the closing
-    # quote retried at every later quote: about 30 s for this text, measured by extrapolation)
-    assert manifest_id("{" + '"\\' * 32_000) is None
-    assert manifest_id('{"id": "no end') is None and manifest_id('{"id": "x\\') is None
-    assert manifest_id('{"k": "a\\"b", "id": "ok"}') == "ok"
-    assert manifest_id('{"id": "\\ud800"}') == "\ud800"  # named, never written to the path as-is
-    assert manifest_id('{"id": "x' + "y" * 10_000_000) is None
+    m, _ = scenario(4, 1, manifest_id="run a")
+    assert typed_manifest_id(serialize_message(typed.to_msg(m))) == "run a"
+    for bad_id in ("", "a\x01b", "x" * 129):
+        assert typed_manifest_id(serialize_message(T.MANIFEST.msg_class(id=bad_id))) is None
+    data = serialize_message(T.MANIFEST.msg_class(id="abc")).replace(b"abc", b"a\xffc")
+    assert typed_manifest_id(data) is None  # invalid UTF-8
+    for bad in (b"", b"\x00\x01", b"\x00\x01\x00\x00\xf0\xff\xff\xffab\x00"):
+        assert typed_manifest_id(bad) is None
 
 
 def test_cdr_text_never_raises():
@@ -124,11 +130,14 @@ def test_one_bag_per_session_rejected_manifests_included(nodes, probe, tmp_path)
     _start(nodes, probe, bag_dir=str(tmp_path))
     m_a, c_a = texts(*scenario(4, 1, manifest_id="run_a"))
     m_b, _ = texts(*scenario(4, 1, manifest_id="run_b"))
-    rejected = [json.dumps(dict(json.loads(m_b), id=f"bad_{k}", extra=k)) for k in range(5)]
+    rejected = []
+    for k in range(5):
+        r = message_of(T.MANIFEST, m_b)
+        r.id, r.vehicle.isp_s = f"bad_{k}", -1.0
+        rejected.append(r)
     sent = [(T.CONSTRAINTS, c_a), (T.MANIFEST, m_a), (T.STATUS, _status(1))]
     sent += [(T.MANIFEST, r) for r in rejected] + [(T.MANIFEST, m_b)]
-    for topic, text in sent:
-        probe.publish(topic, text)
+    sent = [(topic, _text(probe.publish(topic, item))) for topic, item in sent]
     probe.spin_for(0.5)
     assert nodes.stop("recorder") == 0
     bags = list(tmp_path.glob("*.mcap"))
@@ -148,9 +157,8 @@ def test_recorder_sigkill_leaves_readable_chunks(nodes, probe, tmp_path):
     probe.publish(T.MANIFEST, msg_adapters.encode(m))
     sent = []
     for k in range(300):
-        sent.append(_status(k))
-        probe.publish(T.STATUS, sent[-1], ack=False)  # keep_last 10 writer: pace by our own reader
-        probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")
+        sent.append(_text(probe.publish(T.STATUS, _status(k), ack=False)))  # keep_last 10 writer:
+        probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")  # paced
     probe.spin_for(1.0)  # > flush period: everything sent is in complete chunks
     nodes.kill("recorder")
     msgs = read_truncated(bag)
@@ -172,8 +180,7 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
         for k in range(2000):  # unpaced: as fast as the probe publishes
             for topic, pad in ((T.STATUS, 200), (T.EVAL_REQUEST, 4000), (T.ERRORS, 50)):
                 if topic is T.STATUS or k % 4 == 0:
-                    sent[topic.name].append(_status(k, "x" * pad))
-                    probe.publish(topic, sent[topic.name][-1], ack=False)
+                    sent[topic.name].append(_text(probe.publish(topic, _payload(topic, k, pad), ack=False)))
         for name in sent:
             assert probe.publisher(T.TOPICS[name]).wait_for_all_acked(Duration(seconds=60))
     finally:
@@ -189,13 +196,13 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
         lost_burst = [_status(k, "y" * 1000) for k in range(3 * T.RECORDER_CATCH_UP)]
         t0 = time.monotonic()
         try:
-            for text in lost_burst:
-                probe.publish(T.STATUS, text, ack=False)
+            for msg in lost_burst:
+                probe.publish(T.STATUS, msg, ack=False)
         finally:
             os.kill(proc.pid, signal.SIGCONT)
         stopped_s = time.monotonic() - t0
         assert probe.publisher(T.STATUS).wait_for_all_acked(Duration(seconds=60))
-        probe.publish(T.STATUS, _status(-1))  # a gap in the sequence shows at the next message
+        probe.publish(T.STATUS, _status(999_999))  # a gap in the sequence shows at the next message
 
         def both_counted():  # the two counts see the same samples; the event may lag
             last = diag.values[-1] if diag.values else {}
@@ -228,7 +235,8 @@ def test_lossless_under_load_and_loss_reported(nodes, probe, tmp_path):
 
     for name, texts_sent in sent.items():
         assert in_writer_order(got[name][:len(texts_sent)], texts_sent) == texts_sent, name
-    assert got[T.STATUS.name][-1] == _status(-1)
+    assert got[T.STATUS.name][-1] == _text(_status(999_999))
+    lost_burst = [_text(m) for m in lost_burst]
     recorded_of_burst = got[T.STATUS.name][len(sent[T.STATUS.name]):-1]
     kept = set(recorded_of_burst)
     assert in_writer_order(recorded_of_burst, lost_burst) == [t for t in lost_burst if t in kept]
@@ -248,10 +256,9 @@ def test_console_messages_survive_a_kill_inside_the_flush_period(nodes, probe, t
     _start(nodes, probe, bag_path=str(bag), flush_period_s=30.0)
     m, _ = scenario()
     probe.publish(T.MANIFEST, msg_adapters.encode(m))
-    sel = msg_adapters.encode(msg_adapters.Selection(run_id="r", policy="knee", request_id="s-1"))
-    cancel = msg_adapters.encode(msg_adapters.Cancel(run_id="r", request_id="c-1"))
-    probe.publish(T.SELECT, sel)
-    probe.publish(T.CANCEL, cancel)
+    sel = _text(probe.publish(T.SELECT, msg_adapters.encode(
+        msg_adapters.Selection(run_id="r", policy="knee", request_id="s-1"))))
+    cancel = _text(probe.publish(T.CANCEL, msg_adapters.encode(msg_adapters.Cancel(run_id="r", request_id="c-1"))))
     probe.publish(T.STATUS, _status(1))
     probe.spin_for(1.0)  # received and written; the 30 s flush period has not passed
     nodes.kill("recorder")
@@ -270,8 +277,8 @@ def test_chunk_compression_is_a_parameter_and_a_bad_one_still_records(nodes, pro
     bag = tmp_path / f"{compression}.mcap"
     diag = _start(nodes, probe, bag_path=str(bag), compression=compression)
     m, c = texts(*scenario(4, 1, manifest_id="comp"))
-    probe.publish(T.CONSTRAINTS, c)
-    probe.publish(T.MANIFEST, m)
+    c = _text(probe.publish(T.CONSTRAINTS, c))
+    m = _text(probe.publish(T.MANIFEST, m))
     probe.spin_until(lambda: diag.values and diag.values[-1].get("bag"), 20, "the bag open")
     errors = json.loads(diag.values[-1]["parameter_errors"])
     assert diag.values[-1]["compression"] == used
@@ -294,15 +301,14 @@ def test_split_by_duration_or_size_each_file_stands_alone(nodes, probe, tmp_path
     exactly one file (latched re-writes aside), in order."""
     diag = _start(nodes, probe, bag_path=str(tmp_path / "s.mcap"), **limits)
     m, c = texts(*scenario(4, 1, manifest_id="split"))
-    probe.publish(T.CONSTRAINTS, c)
-    probe.publish(T.MANIFEST, m)
+    c = _text(probe.publish(T.CONSTRAINTS, c))
+    m = _text(probe.publish(T.MANIFEST, m))
     import base64
 
     sent = []
     for k in range(60):  # 40 of 30 kB each, incompressible: 1.2 MB in the chunks
         pad = base64.b64encode(os.urandom(22_500)).decode() if k >= 20 else ""
-        sent.append(_status(k, pad))
-        probe.publish(T.STATUS, sent[-1], ack=False)
+        sent.append(_text(probe.publish(T.STATUS, _status(k, pad), ack=False)))
         probe.spin_until(lambda: len(probe.got[T.STATUS.name]) == len(sent), 10, "own copy")
         probe.spin_for(0.05)
     probe.spin_for(1.5)
