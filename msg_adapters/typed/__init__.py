@@ -12,6 +12,7 @@ Python package, built by make (tools/build_interfaces.py).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 from typing import Any, Callable, Dict, NamedTuple, Optional
 
@@ -74,8 +75,9 @@ def _load(text):
 
 
 def _problem_tree(msg):
-    return {"schema": "eval_problem@1", "run_id": str(msg.run_id), "manifest": document_text(msg.manifest),
-            "constraints": document_text(msg.constraints[0]) if len(msg.constraints) else ""}
+    return {"schema": "eval_problem@1", "run_id": str(msg.run_id),
+            "manifest": document_text(msg.manifest, "manifest"),
+            "constraints": document_text(msg.constraints[0], "constraints") if len(msg.constraints) else ""}
 
 
 TYPES: Dict[str, MessageType] = {t.document: t for t in (
@@ -127,22 +129,50 @@ def document_text(msg, document: Optional[str] = None) -> str:
     """Canonical JSON of a message's document tree: what the run ids digest, and the raw text
     of an error report (the message's content in the console's file format). Never raises: a
     tree with non-finite numbers is written with NaN/Infinity (no document decodes from it),
-    and a message no tree holds as its ``repr``."""
+    and a message no tree holds as its fields (:func:`fields_text`)."""
     try:
         tree = to_tree(msg, document)
     except (DecodeError, RecursionError, MemoryError):
-        return _short_repr(msg)
+        return fields_text(msg)
     try:
         return dumps(tree)
     except ValueError:
         return json.dumps(tree, allow_nan=True, ensure_ascii=False, separators=(",", ":"))
     except (RecursionError, MemoryError):
-        return _short_repr(msg)
+        return fields_text(msg)
 
 
-def _short_repr(msg, limit: int = 65536) -> str:
-    """``repr(msg)``, at most about ``limit`` characters (a message can hold 100 MB)."""
-    text = repr(msg)
+def _field_names(msg):
+    if hasattr(msg, "get_fields_and_field_types"):  # a compiled message
+        return list(msg.get_fields_and_field_types())
+    if dataclasses.is_dataclass(msg):  # rosbags
+        return [f.name for f in dataclasses.fields(msg)]
+    return list(getattr(msg, "__slots__", ()))  # mcap-ros2-support
+
+
+def _plain(value, depth: int = 0):
+    if isinstance(value, (str, bool, int, float)) or value is None:
+        return value
+    if getattr(value, "shape", None) == ():  # a numpy scalar (rosbags' arrays)
+        return value.item()
+    if depth > 40:
+        return "..."
+    names = _field_names(value)
+    if names:
+        return {n: _plain(getattr(value, n), depth + 1) for n in names}
+    try:
+        return [_plain(v, depth + 1) for v in value]
+    except TypeError:
+        return str(value)
+
+
+def fields_text(msg, limit: int = 65536) -> str:
+    """JSON of a message's fields, the same for a compiled message and for one decoded from a
+    bag by mcap-ros2-support or rosbags (``{"Name": {field: value, ...}}``; NaN as NaN), cut at
+    about ``limit`` characters."""
+    name = type(msg).__name__.rsplit("__", 1)[-1]
+    text = json.dumps({name: _plain(msg)}, allow_nan=True, ensure_ascii=False, separators=(",", ":"),
+                      default=str)
     return text if len(text) <= limit else text[:limit] + "..."
 
 

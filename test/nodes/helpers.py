@@ -29,7 +29,11 @@ def scenario(n_particles=20, n_generations=30, manifest_id=None, seed=None):
 
 
 def texts(manifest, constraints):
-    return msg_adapters.encode(manifest), msg_adapters.encode(constraints)
+    """The documents as the nodes see them: the JSON text of their typed messages (what the
+    run ids digest; publishing it sends the same messages again)."""
+    from msg_adapters import typed
+
+    return tuple(typed.document_text(typed.to_msg(x)) for x in (manifest, constraints))
 
 
 def local_front(manifest, constraints, seed=0):

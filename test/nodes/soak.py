@@ -39,18 +39,22 @@ CONSOLE_TOPICS = (T.MANIFEST.name, T.CONSTRAINTS.name, T.SELECT.name, T.CANCEL.n
 
 
 def hostile_documents(rng: random.Random, n: int) -> List[tuple]:
-    """(topic, text) of ``n`` documents no node may accept: the fuzzed manifest/constraints texts
-    of test_inputs, plus extremes (deep nesting, a 200 kB string, invalid JSON, lone surrogates)
-    on every console topic."""
+    """(topic, message) of ``n`` messages no node may accept: the fuzzed manifest/constraints
+    messages of test_inputs, plus extremes (a message at its defaults, a 200 kB string, a
+    setting name 5,000 levels deep, a selection of neither an index nor a policy, a cancel of no
+    run) on every console topic."""
+    from rcl_interfaces.msg import Parameter
+
     from .test_inputs import fuzzed
 
-    extremes = ["[" * 10000 + "]" * 10000, '{"schema": "manifest@1", "id": "' + "x" * 200_000 + '"}',
-                '{"schema": "manifest@1", "id": "\\ud800"}', "{", "null", "", '{"schema": "select@2", "run_id": "*", "plan_index": -1}',
-                '{"schema": "cancel@1", "run_id": 5}', '{"a":' * 5000 + "1" + "}" * 5000]
-    console = (T.MANIFEST, T.CONSTRAINTS, T.SELECT, T.CANCEL)
-    cases = [(topic.name, text) for topic, text, _ in fuzzed(max(1, n // 2), seed=rng.randrange(1 << 30))]
+    extremes = [(T.MANIFEST, T.MANIFEST.msg_class()), (T.MANIFEST, T.MANIFEST.msg_class(id="x" * 200_000)),
+                (T.CONSTRAINTS, T.CONSTRAINTS.msg_class(optimiser=[Parameter(name="a." * 5000 + "b")])),
+                (T.SELECT, T.SELECT.msg_class(run_id="*", plan_index=-1)),
+                (T.CANCEL, T.CANCEL.msg_class(run_id="", request_id="soak-bad-cancel"))]
+    cases = [(topic.name, msg) for topic, msg, _ in fuzzed(max(1, n // 2), seed=rng.randrange(1 << 30))]
     while len(cases) < n:
-        cases.append((rng.choice(console).name, rng.choice(extremes)))
+        topic, msg = rng.choice(extremes)
+        cases.append((topic.name, msg))
     rng.shuffle(cases)
     return cases[:n]
 
@@ -170,8 +174,8 @@ class Soak:
 
     def hostile(self, n: int) -> None:
         for _ in range(n):
-            topic_name, text = self.rng.choice(self._hostile)
-            self.publish(T.TOPICS[topic_name], text, ack_s=5.0)
+            topic_name, msg = self.rng.choice(self._hostile)
+            self.publish(T.TOPICS[topic_name], msg, ack_s=5.0)
 
     def select(self) -> None:
         plans = self.docs(T.PLAN)

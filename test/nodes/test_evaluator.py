@@ -65,15 +65,11 @@ def test_requests_reach_the_addressed_evaluator_only(nodes, probe):
 
 
 def test_the_request_id_ends_within_the_filter_window():
-    """The longest run id the planner makes and the longest filtered name still end, with the
-    ``","problem"`` the filter looks for, within the bytes Fast DDS matches."""
+    """The longest run id the planner makes and the longest filtered name still end within the
+    bytes of EvalRequest.request_id that Fast DDS matches."""
     from deploy_planner.nodes.evaluator import FILTER_MAX_NAME, FILTER_WINDOW, request_filter
 
     run_id = make_run_id("m" * 200, "x", "y", 10 ** 9, 2 ** 63 - 1)
     name = "e" * FILTER_MAX_NAME
-    req = msg_adapters.EvalRequest(request_id=f"{run_id}/{10 ** 9}.99.99@{name}",
-                                   problem=msg_adapters.ProblemRef(run_id=run_id, manifest_id="m" * 128),
-                                   candidates=((1.0,),))
-    text = msg_adapters.encode(req).encode("utf-8")
-    assert text.index(f'@{name}","problem"'.encode()) + len(name) + 12 <= FILTER_WINDOW
+    assert len(f"{run_id}/{10 ** 9}.99.99@{name}".encode()) <= FILTER_WINDOW
     assert request_filter(name) is not None and request_filter(name + "e") is None

@@ -8,6 +8,7 @@ from collections import Counter
 import pytest
 
 from msg_adapters import topics as T
+from msg_adapters import typed
 
 from .helpers import local_front, scenario, texts, wait_warm
 
@@ -87,7 +88,7 @@ def test_end_to_end_recorded_and_replanned(nodes, probe, tmp_path):
     texts_by_topic = {}
     with AnyReader([d]) as reader:
         for conn, _, raw in reader.messages():
-            text = reader.deserialize(raw, conn.msgtype).data
+            text = typed.document_text(reader.deserialize(raw, conn.msgtype), typed.DOCUMENT_OF[conn.msgtype])
             recorded[conn.topic] += 1
             texts_by_topic.setdefault(conn.topic, []).append(text)
     for topic, seen in probe.got.items():
