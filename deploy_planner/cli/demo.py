@@ -97,7 +97,9 @@ def scenario_documents(path, particles=None, generations=None, fidelity=None):
             mopso["n_generations"] = int(generations)
         opt["mopso"] = mopso
         constraints = replace(constraints, optimiser=opt)
-    return msg_adapters.encode(manifest), msg_adapters.encode(constraints)
+    from msg_adapters import typed
+
+    return tuple(typed.document_text(typed.to_msg(x)) for x in (manifest, constraints))
 
 
 def start_node_set(out: Path, bag: Path, env: dict, log_dir: Path):

@@ -38,8 +38,11 @@ def add_arguments(parser):
 
 
 def load_documents(manifest_path, constraints_path=None):
-    """(manifest JSON text, constraints JSON text or None), validated by msg_adapters."""
+    """(manifest JSON text, constraints JSON text or None), validated by msg_adapters: the
+    texts of their typed messages (msg_adapters.typed.document_text), which the planner's run
+    ids digest."""
     import msg_adapters
+    from msg_adapters import typed
 
     tree = msg_adapters.parse_yaml(Path(manifest_path).read_text(encoding="utf-8"))
     ctree = None
@@ -48,9 +51,10 @@ def load_documents(manifest_path, constraints_path=None):
         tree = tree["manifest"]
     if constraints_path:
         ctree = msg_adapters.parse_yaml(Path(constraints_path).read_text(encoding="utf-8"))
-    manifest = msg_adapters.encode(msg_adapters.decode_tree(tree, "manifest"))
-    constraints = None if ctree is None else msg_adapters.encode(msg_adapters.decode_tree(ctree, "constraints"))
-    return manifest, constraints
+    def wire(doc, name):
+        return typed.document_text(typed.to_msg(msg_adapters.decode_tree(doc, name)))
+
+    return wire(tree, "manifest"), None if ctree is None else wire(ctree, "constraints")
 
 
 def announced(prefix: str, before, statuses):

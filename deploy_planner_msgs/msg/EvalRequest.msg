@@ -5,5 +5,7 @@ string request_id
 ProblemRef problem
 uint32 n_candidates
 uint32 width                 # values per candidate
-float64[] candidates         # n_candidates x width, row by row (encoding: docs/optimisers.md)
+# n_candidates x width, row by row: one route per row (prefix state, order block, leg
+# variables: docs/operations.md, Evaluation protocol); finite values only
+float64[] candidates
 bool want_legs               # also return the legs of every candidate

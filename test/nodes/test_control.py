@@ -171,7 +171,8 @@ def test_new_constraints_start_no_run(nodes, probe):
     after = probe.docs(T.STATUS.name)[n:]
     assert {d["run_id"].split(".")[0] for d in after} == {"m2"}, Counter(d["run_id"] for d in after)
     run2 = _run_of(probe, "m2")
-    assert run2.startswith(f"m2.{digest(msg_adapters.encode(later))}{digest(msg_adapters.encode(other))}.")
+    m_text, c_text = texts(later, other)  # as the planner received them
+    assert run2.startswith(f"m2.{digest(m_text)}{digest(c_text)}.")
     assert _terminal(probe)[run2] == ["finished"]
     assert [p["manifest_id"] for p in probe.docs(T.PLAN.name)] == ["m1", "m2"]
 
