@@ -28,7 +28,7 @@ timed figure is the best of its runs, with their median beside it (the first run
 node set is reported too).
 
 Before the node sets, the transport floor: the round trip of one batch's messages
-(a 20-candidate request, a 1 kB answer) between two rclpy processes with nothing
+(a 20-candidate EvalRequest, a 20-cost EvalResult) between two rclpy processes with nothing
 encoded, decoded or evaluated (``bench/echo_node.py``), read as the nodes read the
 evaluation topics (deploy_planner.nodes.direct) and, for comparison, through executor
 callbacks. Times the number of batches, the first bounds the one-evaluator ratio from
@@ -40,7 +40,6 @@ plumbing or planner work.
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 import signal
 import statistics
@@ -153,19 +152,19 @@ class NodeSet:
 
     def _init_probe(self, domain_id: int) -> None:
         from diagnostic_msgs.msg import DiagnosticArray
-        from std_msgs.msg import String
 
         from msg_adapters import topics as T
+        from msg_adapters import typed
 
-        self.T, self.String = T, String
+        self.T = T
         self.ctx, self.node, self.ex = _probe(domain_id, f"deploy_ops_bench_{domain_id}")
         self.status = []  # (wall-clock receive time, status doc)
         self.diag = {}
-        self.node.create_subscription(String, T.STATUS.name,
-                                      lambda m: self.status.append((time.time(), json.loads(m.data))),
+        self.node.create_subscription(T.STATUS.msg_class, T.STATUS.name,
+                                      lambda m: self.status.append((time.time(), typed.to_tree(m))),
                                       T.to_rclpy(dict(T.STATUS.qos, depth=1000)))
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, 50)
-        self.pubs = {t.name: self.node.create_publisher(String, t.name, T.to_rclpy(t.qos))
+        self.pubs = {t.name: self.node.create_publisher(t.msg_class, t.name, T.to_rclpy(t.qos))
                      for t in (T.MANIFEST, T.CONSTRAINTS)}
 
     def _on_diag(self, arr) -> None:
@@ -190,11 +189,12 @@ class NodeSet:
         self.spin_until(lambda: all(self.diag.get(n, (0, ""))[1] == "ready" for n in self.names),
                         timeout_s, "warm evaluators")
 
-    def _publish(self, topic, text) -> None:
+    def _publish(self, topic, obj) -> None:
         from rclpy.duration import Duration
 
-        msg = self.String()
-        msg.data = text
+        from msg_adapters import typed
+
+        msg = typed.to_msg(obj)
         pub = self.pubs[topic.name]
         pub.publish(msg)
         pub.wait_for_all_acked(Duration(seconds=10.0))
@@ -205,11 +205,9 @@ class NodeSet:
         return {n: self.diag[n][2] for n in names}
 
     def plan(self, manifest, constraints) -> dict:
-        import msg_adapters
-
         T = self.T
         n_c = len(self.status)
-        self._publish(T.CONSTRAINTS, msg_adapters.encode(constraints))
+        self._publish(T.CONSTRAINTS, constraints)
         # constraints start no run (docs/operations.md, queue policy); a run still going (there
         # was an implicit re-plan until the control verbs) is let end first, neither timed nor counted
         t_c = time.monotonic()
@@ -224,7 +222,7 @@ class NodeSet:
         self.spin_until(replan_done, 600, "the re-plan of the previous manifest")
         before = self._snapshot(time.time())
         n0 = len(self.status)
-        self._publish(T.MANIFEST, msg_adapters.encode(manifest))
+        self._publish(T.MANIFEST, manifest)
 
         def mine():
             return [(t, d) for t, d in self.status[n0:] if d["run_id"].startswith(manifest.id + ".")]
@@ -253,10 +251,10 @@ class NodeSet:
 PING_SAMPLES = 200
 
 
-def _request_text(rows: int = 20) -> str:
-    """An eval_request (the version the planner writes) of ``rows`` candidates of the scenario
-    (one generation's batch: :func:`halves.batch`)."""
-    import msg_adapters
+def _request(rows: int = 20):
+    """The EvalRequest the planner writes for ``rows`` candidates of the scenario (one
+    generation's batch: :func:`halves.batch`)."""
+    from msg_adapters import typed
     from msg_adapters.messages import EvalRequest, ProblemRef
 
     sys.path.insert(0, HERE)
@@ -266,20 +264,20 @@ def _request_text(rows: int = 20) -> str:
     run_id = "bench_floor.0123456789abcdef.1-s0"
     req = EvalRequest(request_id=f"{run_id}/0.0@evaluator_1", problem=ProblemRef(run_id, "bench_floor"),
                       candidates=tuple(tuple(r) for r in packed.tolist()))
-    return msg_adapters.encode(req)
+    return typed.to_msg(req)
 
 
 def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict:
-    """Round trip of one batch's messages through rclpy and Fast DDS alone: a request the size of
-    a 20-candidate eval_request (as the planner writes it: 9.6 kB at version 1, 10.7 kB at 2) to an
-    echo process (bench/echo_node.py) and a 1 kB answer, published from a worker thread and
+    """Round trip of one batch's messages through rclpy and Fast DDS alone: the EvalRequest of 20
+    candidates the planner writes, to an echo process (bench/echo_node.py), and an EvalResult of
+    20 costs back, published from a worker thread and
     awaited on an event set by the thread of a DirectReader on both sides, as the planner and
     the evaluator do (``executor``: by subscription callbacks of the nodes' executors, as the
     nodes did before deploy_planner.nodes.direct); nothing is encoded, decoded or evaluated.
     Returns median, p10, p90 [ms]."""
     import threading
 
-    from std_msgs.msg import String
+    from rclpy.serialization import serialize_message
 
     from deploy_planner.nodes._common import qos
     from deploy_planner.nodes.direct import DirectReader
@@ -288,7 +286,7 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
     sys.path.insert(0, HERE)
     import echo_node
 
-    text = _request_text()
+    msg = _request()
     argv = [sys.executable, os.path.join(HERE, "echo_node.py")] + (["--executor"] if executor else [])
     log = os.path.join(logdir, "echo_executor.log" if executor else "echo.log")
     proc = _start_child(argv, domain_id, log)
@@ -296,11 +294,12 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
     reader = None
     try:
         got = threading.Event()
-        pub = node.create_publisher(String, echo_node.PING, qos(T.EVAL_REQUEST))
+        Request, Result = T.EVAL_REQUEST.msg_class, T.EVAL_RESULT.msg_class
+        pub = node.create_publisher(Request, echo_node.PING, qos(T.EVAL_REQUEST))
         if executor:
-            node.create_subscription(String, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
+            node.create_subscription(Result, echo_node.PONG, lambda m: got.set(), qos(T.EVAL_RESULT, 1000))
         else:
-            reader = DirectReader(node, String, echo_node.PONG, qos(T.EVAL_RESULT, 1000),
+            reader = DirectReader(node, Result, echo_node.PONG, qos(T.EVAL_RESULT, 1000),
                                   lambda m: got.set(), "bench-pong").start()
         spinner = threading.Thread(target=ex.spin, daemon=True)
         spinner.start()
@@ -310,8 +309,6 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
                 raise RuntimeError("the echo node did not appear within 60 s")
             time.sleep(0.05)
         time.sleep(1.0)
-        msg = String()
-        msg.data = text
         times = []
         for _ in range(PING_SAMPLES + 20):  # the first 20 are discarded (discovery settling)
             got.clear()
@@ -326,7 +323,7 @@ def transport_floor(domain_id: int, logdir: str, executor: bool = False) -> dict
         def quantile_ms(f: float) -> float:
             return 1e3 * times[int(f * (len(times) - 1))]
         return {"median_ms": quantile_ms(0.5), "p10_ms": quantile_ms(0.1), "p90_ms": quantile_ms(0.9),
-                "request_chars": len(text)}
+                "request_bytes": len(serialize_message(msg))}
     finally:
         try:
             if reader is not None:
@@ -392,8 +389,8 @@ def run(domain_id=None) -> dict:
     logdir = tempfile.mkdtemp(prefix="bench_nodes_")
     floor = transport_floor(domains[0], logdir)
     via_executor = transport_floor(domains[0], logdir, executor=True)
-    print(f"transport floor (rclpy + Fast DDS, no planning code): {floor['request_chars']}-character "
-          f"request and 1 kB answer between two processes, round trip {floor['median_ms']:.2f} ms "
+    print(f"transport floor (rclpy + Fast DDS, no planning code): {floor['request_bytes']}-byte "
+          f"EvalRequest and a 20-cost EvalResult between two processes, round trip {floor['median_ms']:.2f} ms "
           f"median (p10 {floor['p10_ms']:.2f}, p90 {floor['p90_ms']:.2f}) of {PING_SAMPLES} with the "
           f"nodes' direct readers; {via_executor['median_ms']:.2f} ms (p10 {via_executor['p10_ms']:.2f}, "
           f"p90 {via_executor['p90_ms']:.2f}) through executor callbacks, "
