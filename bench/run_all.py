@@ -11,7 +11,7 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-BENCHES = ["bench_lambert.py", "bench_shape_based.py", "bench_routing.py", "bench_nodes.py",
+BENCHES = ["bench_lambert.py", "bench_shape_based.py", "bench_routing.py", "bench_wire.py", "bench_nodes.py",
            # the default against the Table 4.17 hybrid (5 s budget), then bench_scaling.py
            # --no-scaling (48- and 96-satellite wall times, peak memory): a few minutes
            "bench_quality.py"]

@@ -84,7 +84,9 @@ def test_replay_into_a_live_node_set(nodes, probe, bag):
     same_suffix = plan["run_id"].rsplit(".", 1)[1] == recorded_plan["run_id"].rsplit(".", 1)[1]
     assert same_suffix and (plan["run_id"] == recorded_plan["run_id"]) == (bag == BAG)
     # same inputs, same seed: the same front (plan@2 adds who found each plan; plan@1 did not)
-    assert [{k: v for k, v in p.items() if k != "found_by"} for p in plan["plans"]] == recorded_plan["plans"]
+    def without_found_by(plans):
+        return [{k: v for k, v in p.items() if k != "found_by"} for p in plans]
+    assert without_found_by(plan["plans"]) == without_found_by(recorded_plan["plans"])
     timeline = [d for d in probe.docs(T.TIMELINE.name) if d["run_id"] == plan["run_id"]][-1]
     # recorded as timeline@1 (json_era); timeline@2 adds only the optional request_id (not set on
     # a new plan)

@@ -8,6 +8,7 @@ import pytest
 
 from deploy_planner.recording import BagError, BagReader, scan
 from deploy_planner.recording.info import bag_info, reindex
+from msg_adapters import topics as T
 
 BAGS = Path(__file__).resolve().parents[2] / "bags"
 DEMO = BAGS / "seed000_4_4_1_leo6_demo.mcap"
@@ -22,7 +23,7 @@ def test_info_of_a_finalised_bag_matches_its_messages():
     assert (info.start_ns, info.end_ns) == (min(m.stamp_ns for m in msgs), max(m.stamp_ns for m in msgs))
     by_topic = {t.name: t for t in info.topics}
     for m in msgs:
-        assert by_topic[m.topic].qos == m.qos and by_topic[m.topic].type == "std_msgs/msg/String"
+        assert by_topic[m.topic].qos == m.qos and by_topic[m.topic].type == m.msg_type == T.TOPICS[m.topic].msg_type
     assert by_topic["/deploy/manifest"].qos["durability"] == "transient_local"
 
 
