@@ -1,4 +1,7 @@
-"""Wire schemas of deploy_planner: domain types <-> versioned JSON in std_msgs/String.
+"""Wire formats of deploy_planner: domain types <-> the typed messages of deploy_planner_msgs
+(:mod:`msg_adapters.typed`, what every topic carries) and <-> versioned JSON documents (the
+console's YAML/JSON files, plan.json, the recordings made before the typed interface, and the
+tree form in which a typed message is checked).
 
 Every document carries ``"schema": "<name>@<version>"``; the documents are
 manifest@1, constraints@1, eval_request@2 (eval_request@1 is still read),
@@ -13,6 +16,7 @@ Public surface::
     decode_manifest(text), decode_constraints(text), ... one per schema
     load_manifest_yaml(path), load_constraints_yaml(path), load_yaml(path)
     report(exc, topic, raw) -> ErrorReport (the error@2 record of a rejection)
+    typed.to_msg(obj) -> message        typed.from_msg(msg, expected=None) -> object
 """
 from .codec import (DOCUMENTS, decode, decode_cancel, decode_constraints, decode_error, decode_eval_problem,
                     decode_eval_request, decode_eval_result, decode_manifest, decode_plan,
