@@ -77,10 +77,9 @@ def transfer_example(args) -> int:
 
 def scenario_documents(path, particles=None, generations=None, fidelity=None):
     """(manifest JSON text, constraints JSON text) of a scenario, with an optional MOPSO budget
-    and low-thrust fidelity."""
+    and low-thrust fidelity: the texts of their typed messages (what the run id digests)."""
     from dataclasses import replace
 
-    import msg_adapters
     from ..planning import load_scenario
 
     manifest, constraints = load_scenario(path)

@@ -5,6 +5,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from deploy_planner.recording import BagReader
+
 ROOT = Path(__file__).resolve().parents[2]
 DEMO = ROOT / "bags" / "seed000_4_4_1_leo6_demo.mcap"
 
@@ -18,9 +20,11 @@ def _ops(*args):
 def test_info_then_reindex_of_a_cut_bag(tmp_path):
     out = _ops("info", DEMO)
     assert out.returncode == 0, out.stderr
-    assert "Status:           finalised" in out.stdout and "Messages:         145" in out.stdout
-    assert "Topic: /deploy/plan | Type: std_msgs/msg/String | Count: 1 | QoS: reliable, transient_local, keep_last 1" \
-        in out.stdout
+    with BagReader(DEMO) as bag:
+        n = sum(1 for _ in bag)
+    assert "Status:           finalised" in out.stdout and f"Messages:         {n}\n" in out.stdout
+    assert ("Topic: /deploy/plan | Type: deploy_planner_msgs/msg/PlanSet | Count: 1 | QoS: reliable, "
+            "transient_local, keep_last 1") in out.stdout
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(DEMO.read_bytes()[:20000])  # a recorder killed mid-file leaves such a tail
     out = _ops("info", cut)

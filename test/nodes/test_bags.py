@@ -21,7 +21,13 @@ from .helpers import wait_warm
 
 BAG = ROOT / "bags" / "seed000_4_4_1_leo6_small_analytical.mcap"
 JSON_BAG = ROOT / "bags" / "json_era" / BAG.name
-BAGS = [pytest.param(BAG, id="typed"), pytest.param(JSON_BAG, id="json_era")]
+#: every bag in bags/json_era/ (all are replayed and replanned), and the typed analytical one
+JSON_ERA = sorted((ROOT / "bags" / "json_era").glob("*.mcap"))
+BAGS = [pytest.param(BAG, id="typed")] + [pytest.param(b, id=f"json_era-{b.stem.rsplit('leo6_', 1)[1]}")
+                                          for b in JSON_ERA]
+#: and offline every typed bag too
+ALL_BAGS = BAGS + [pytest.param(b, id=f"typed-{b.stem.rsplit('leo6_', 1)[1]}")
+                   for b in sorted((ROOT / "bags").glob("*.mcap")) if b != BAG]
 
 
 def _recorded(bag, topic):
@@ -46,7 +52,7 @@ def read_types(bag):
 
 
 @pytest.mark.timeout(90)
-@pytest.mark.parametrize("bag", BAGS)
+@pytest.mark.parametrize("bag", ALL_BAGS)
 def test_replan_check_reproduces_the_recorded_front(ros_env, bag):
     out = subprocess.run([sys.executable, "-m", "deploy_planner.cli", "replan", str(bag), "--check"],
                          capture_output=True, text=True, timeout=80, env=ros_env, cwd=str(ROOT))
@@ -82,7 +88,7 @@ def test_replay_into_a_live_node_set(nodes, probe, bag):
     probe.spin_until(done, 60, "the replayed run's timeline")
     plan = [d for d in probe.docs(T.PLAN.name) if d["manifest_id"] == mid][-1]
     same_suffix = plan["run_id"].rsplit(".", 1)[1] == recorded_plan["run_id"].rsplit(".", 1)[1]
-    assert same_suffix and (plan["run_id"] == recorded_plan["run_id"]) == (bag == BAG)
+    assert same_suffix and (plan["run_id"] == recorded_plan["run_id"]) == (bag not in JSON_ERA)
     # same inputs, same seed: the same front (plan@2 adds who found each plan; plan@1 did not)
     def without_found_by(plans):
         return [{k: v for k, v in p.items() if k != "found_by"} for p in plans]

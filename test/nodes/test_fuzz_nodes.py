@@ -1,7 +1,8 @@
 """One hostile corpus into every input topic of every node process; every node keeps serving.
 
 The corpus (:func:`corpus`), per topic, of typed messages: the topic's message at its defaults,
-a 20 MB string, an array of 100,000 elements, a setting name 10,000 levels deep (constraints),
+a 20 MB string (100 kB off /deploy/manifest), an array of 5,000 elements (a request of 100,001
+candidates), a setting name 10,000 levels deep (constraints),
 and mutants of the sample message (test/msg_adapters/typed_mutants.py: NaN and infinities,
 negative and huge numbers, out-of-range enums and integers, control characters, repeated ids,
 emptied and grown arrays); and of raw CDR: a message cut short, garbage after a valid
@@ -36,10 +37,10 @@ from ..msg_adapters.typed_mutants import copy, rejected_mutants, rejection, vali
 from .helpers import scenario, texts
 
 DEEP = 10_000
-HUGE = 20_000_000  # on /deploy/manifest; BIG on the others
-BIG = 1_000_000
-MANY = 100_000  # satellites of a manifest; FEW elements of the other arrays
-FEW = 20_000
+HUGE = 20_000_000  # on /deploy/manifest (past the 16 MiB a node keeps of a document); BIG on the others
+BIG = 100_000
+MANY = 100_000  # candidates of a request (past its 100,000 rows); FEW elements of the other arrays
+FEW = 5_000
 N_MUTANTS = 12
 #: (node, topic) pairs whose rejections the node reports on /deploy/errors, one each.
 REPORTED = {("planner", T.MANIFEST.name), ("planner", T.CONSTRAINTS.name),
@@ -73,14 +74,14 @@ def _huge_string(msg):
 
 
 def _many(msg):
-    """``msg`` with its largest array grown to MANY (a manifest's satellites; more than the
-    most candidates of a request) or FEW elements (None if it has none)."""
+    """``msg`` with its largest array grown to FEW elements (five times the most satellites of a
+    manifest; a request: MANY + 1 candidates), None if it has none."""
     m = copy(msg)
     if isinstance(m, T.EVAL_REQUEST.msg_class):
         m.n_candidates, m.width = MANY + 1, 1
         m.candidates = [0.5] * (MANY + 1)
         return m
-    n = MANY if isinstance(m, T.MANIFEST.msg_class) else FEW
+    n = FEW
     arrays = [(name, list(getattr(m, name))) for name, kind in m.get_fields_and_field_types().items()
               if kind.startswith("sequence<") and "," not in kind and len(getattr(m, name))]
     if not arrays:
