@@ -351,6 +351,8 @@ _RENAME = {"a": "a_du", "i": "i_deg", "raan": "raan_deg", "argp": "argp_deg", "n
            "payload_capacity": "payload_capacity_kg", "slot": "slot_deg", "mass_after": "mass_after_kg",
            "propellant_budget": "propellant_budget_kg", "duration": "duration_d", "dv": "dv_km_s",
            "propellant": "propellant_kg", "source_schema": "source_type"}
+#: named lists of the trees -> the field of the message element that holds the value
+_NAMED_LISTS = {"max_release_days": "days", "durations": "duration_d", "variables": "value"}
 #: message fields that hold an optional message as an array of at most one
 _OPTIONAL_MESSAGES = ("disposal", "disposal_orbit", "elements")
 _SEGMENT = re.compile(r"\.([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]|\[(\"(?:[^\"\\]|\\.)*\")\]")
@@ -382,9 +384,9 @@ def message_path(tree_path: str, msg=None) -> str:
             node = _index(node, p)
             continue
         prev = parts[j - 1] if j else None
-        if prev in ("max_release_days", "durations", "variables") and node is not None:
+        if prev in _NAMED_LISTS and node is not None:
             k = _find(node, p)
-            out.append(f"[{k}]" if k is not None else f"[{p!r}]")
+            out.append(f"[{k}].{_NAMED_LISTS[prev]}" if k is not None else f"[{p!r}]")
             node = None
             continue
         if prev == "details":
