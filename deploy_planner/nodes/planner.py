@@ -327,6 +327,7 @@ class PlannerNode(Node):
                                                          "$.penalty")) else "manifest"
         topic = T.CONSTRAINTS.name if document == "constraints" else T.MANIFEST.name
         raw = job.constraints_text if topic == T.CONSTRAINTS.name else job.manifest_text
+        path = typed.message_path_of(path, raw, document) if raw else path  # the field of the message
         publish_error(self, self.pub_errors, msg_adapters.DecodeError(path, reason), topic, raw)
 
     def _run(self, job: Job) -> None:

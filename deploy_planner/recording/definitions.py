@@ -97,7 +97,10 @@ def definition(name: str) -> Definition:
             visit(dpkg, dtext)
 
     visit(pkg, main)
-    hashes = json.loads(_file(pkg, typ, ".json").read_text()).get("type_hashes", [])
+    try:  # (no type descriptions before Jazzy: no hash, as rosbag2 then writes none)
+        hashes = json.loads(_file(pkg, typ, ".json").read_text()).get("type_hashes", [])
+    except DefinitionError:
+        hashes = []
     full = f"{pkg}/msg/{typ}"
     type_hash = next((h["hash_string"] for h in hashes if h.get("type_name") == full), "")
     return Definition(full, "\n".join(p.rstrip("\n") for p in parts) + "\n", type_hash)

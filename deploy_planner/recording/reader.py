@@ -95,7 +95,8 @@ class BagReader:
             if channel.id not in qos:
                 qos[channel.id] = _channel_qos(channel)
             name = schema.name if schema is not None else TYPE_NAME
-            yield BagMessage(channel.topic, decode(name, schema.data if schema else b"", message.data),
+            yield BagMessage(channel.topic, decode(name, schema.data if schema else b"", message.data,
+                                                   schema.encoding if schema else ""),
                              message.log_time, qos[channel.id], name)
 
     def close(self) -> None:
@@ -161,7 +162,7 @@ def scan(path: Union[str, Path], texts: bool = True) -> ScanResult:
                 raise BagError(f"message on unknown channel {rec.channel_id}")
             s = schemas.get(ch.schema_id)
             name = s.name if s is not None else TYPE_NAME
-            text = decode(name, s.data if s else b"", rec.data) if texts else ""
+            text = decode(name, s.data if s else b"", rec.data, s.encoding if s else "") if texts else ""
             result.messages.append(BagMessage(ch.topic, text,
                                               rec.log_time, qos[rec.channel_id], name))
             result.raw.append(bytes(rec.data))

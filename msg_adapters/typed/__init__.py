@@ -176,6 +176,16 @@ def fields_text(msg, limit: int = 65536) -> str:
     return text if len(text) <= limit else text[:limit] + "..."
 
 
+def message_path_of(path: str, text: str, document: str) -> str:
+    """The message-field path of a tree ``path`` in the document ``text`` (one
+    :func:`document_text` wrote; e.g. a constraint found wrong when a run starts); ``path``
+    itself if the text holds no message."""
+    try:
+        return _d.message_path(path, TYPES[document].to_message(_load(text)))
+    except Exception:  # noqa: BLE001 - only a nicer path
+        return path
+
+
 def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None) -> Any:
     """The domain or wire object of a typed message, checked as its document is; DecodeError
     naming the message's field. ``expected``: the document name the topic carries."""
@@ -189,7 +199,7 @@ def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None
     try:
         return codec.decode_tree(t.to_tree(msg), t.document)
     except DecodeError as exc:
-        exc.path = _d.message_path(exc.path, msg)
+        exc.path = _d.message_path(exc.path, msg, exc.reason.startswith(("invalid key", "duplicate")))
         exc.schema = t.ros_type
         exc.args = (f"{exc.path}: {exc.reason}",)
         raise
@@ -197,4 +207,4 @@ def from_msg(msg, expected: Optional[str] = None, document: Optional[str] = None
 
 rows_request_msg = _e.rows_request_msg
 
-__all__ = ["DOCUMENT_OF", "TYPES", "rows_request_msg", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]
+__all__ = ["DOCUMENT_OF", "TYPES", "message_path_of", "rows_request_msg", "MessageType", "document_text", "from_msg", "message_type", "to_msg", "to_tree"]

@@ -350,7 +350,8 @@ _RENAME = {"a": "a_du", "i": "i_deg", "raan": "raan_deg", "argp": "argp_deg", "n
            "mass": "mass_kg", "dry_mass": "dry_mass_kg", "isp": "isp_s", "thrust": "thrust_n",
            "payload_capacity": "payload_capacity_kg", "slot": "slot_deg", "mass_after": "mass_after_kg",
            "propellant_budget": "propellant_budget_kg", "duration": "duration_d", "dv": "dv_km_s",
-           "propellant": "propellant_kg", "source_schema": "source_type"}
+           "propellant": "propellant_kg", "source_schema": "source_type",
+           "a_d": "a_d_du", "i_d": "i_d_deg"}  # (a_d, i_d: a timeline event's; legs' are named variables)
 #: named lists of the trees -> the field of the message element that holds the value
 _NAMED_LISTS = {"max_release_days": "days", "durations": "duration_d", "variables": "value"}
 #: message fields that hold an optional message as an array of at most one
@@ -358,12 +359,14 @@ _OPTIONAL_MESSAGES = ("disposal", "disposal_orbit", "elements")
 _SEGMENT = re.compile(r"\.([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]|\[(\"(?:[^\"\\]|\\.)*\")\]")
 
 
-def message_path(tree_path: str, msg=None) -> str:
+def message_path(tree_path: str, msg=None, key_error: bool = False) -> str:
     """The message-field path of a tree path (``$.satellites[2].orbit.a`` ->
     ``$.satellites[2].orbit.a_du``); keys of named lists (max_release_days, leg durations and
     variables) become indices when ``msg`` is given. A setting of the constraints' optimiser
     keeps its dotted name (``$.optimiser.mopso.n_particles``: the parameter named
-    ``mopso.n_particles``, or a setting under it), which says more than its index."""
+    ``mopso.n_particles``, or a setting under it), which says more than its index.
+    ``key_error``: the error is about a named list's key (its ``satellite_id`` or ``name``),
+    not its value. A timeline event's ``details`` are fields of the event itself."""
     if not tree_path.startswith("$"):
         return tree_path
     parts: list = []
@@ -373,7 +376,10 @@ def message_path(tree_path: str, msg=None) -> str:
         if m is None:
             return tree_path
         key, index, quoted = m.groups()
-        parts.append(key if key is not None else int(index) if index is not None else json.loads(quoted))
+        try:
+            parts.append(key if key is not None else int(index) if index is not None else json.loads(quoted))
+        except ValueError:
+            return tree_path
         pos = m.end()
     if parts and parts[0] == "optimiser":
         return tree_path
@@ -386,14 +392,13 @@ def message_path(tree_path: str, msg=None) -> str:
         prev = parts[j - 1] if j else None
         if prev in _NAMED_LISTS and node is not None:
             k = _find(node, p)
-            out.append(f"[{k}].{_NAMED_LISTS[prev]}" if k is not None else f"[{p!r}]")
+            if k is None:
+                return tree_path
+            owner = "satellite_id" if prev == "max_release_days" else "name"
+            out.append(f"[{k}].{owner if key_error else _NAMED_LISTS[prev]}")
             node = None
             continue
-        if prev == "details":
-            field = _DETAIL_NUMBERS.get(p, p)
-            out[-1] = ""
-            out.append(f".{field}")
-            node = None
+        if p == "details" and isinstance(prev, int):  # the event's own fields
             continue
         field = _RENAME.get(p, p)
         out.append(f".{field}")

@@ -138,7 +138,15 @@ def result_from_msg(msg) -> EvalResult:
                 "legs": [[leg_tree(f"$.legs[{j}].legs[{i}]", leg) for i, leg in enumerate(row.legs)]
                          for j, row in enumerate(msg.legs)],
                 "evaluator": str(msg.evaluator)}
-        return decode_tree(tree, "eval_result")
+        try:
+            return decode_tree(tree, "eval_result")
+        except DecodeError as exc:
+            from .documents import message_path
+
+            path = re.sub(r"^\$\.legs\[(\d+)\]\[(\d+)\]", r"$.legs[\1].legs[\2]", exc.path)
+            exc.path = message_path(path, msg, exc.reason.startswith("invalid key"))
+            exc.args = (f"{exc.path}: {exc.reason}",)
+            raise
     who = str(msg.evaluator)
     if len(who) > 128:
         raise DecodeError("$.evaluator", f"too long: at most 128 characters, got {len(who)}")

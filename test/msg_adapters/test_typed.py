@@ -178,3 +178,38 @@ def test_definitions_hold_every_dependency_once():
     deps = [line for line in d.text.splitlines() if line.startswith("MSG: ")]
     assert len(deps) == len(set(deps)) and "MSG: rcl_interfaces/ParameterValue" in deps
     assert d.type_hash.startswith("RIHS01_")
+
+
+def test_paths_of_keys_legs_of_results_and_timeline_details():
+    c = valid_message("constraints")
+    c.max_release_days[1].satellite_id = ""
+    with pytest.raises(msg_adapters.DecodeError) as exc:
+        typed.from_msg(c)
+    assert exc.value.path == "$.max_release_days[1].satellite_id"
+    r = typed.to_msg(msg_adapters.decode_tree(sample("eval_result")))
+    assert len(r.legs), "the sample has legs"
+    r.legs[0].legs[0].propellant_kg = -1.0
+    with pytest.raises(msg_adapters.DecodeError) as exc:
+        typed.from_msg(r)
+    assert exc.value.path == "$.legs[0].legs[0].propellant_kg"
+    tl = valid_message("timeline")
+    tl.events[0].dv_km_s = [math.nan]
+    with pytest.raises(msg_adapters.DecodeError) as exc:
+        typed.from_msg(tl)
+    assert exc.value.path == "$.events[0].dv_km_s"
+    assert message_path("$.events[2].details.elements.a", tl) == "$.events[2].elements[0].a_du"
+
+
+def test_a_bag_whose_definition_lacks_the_fields_reads_as_text(tmp_path):
+    from deploy_planner.recording import BagReader, BagWriter
+    from deploy_planner.recording.definitions import Definition
+
+    path = tmp_path / "old.mcap"
+    with BagWriter(path) as w:
+        w.add_topic("/deploy/cancel", None, msg_type="deploy_planner_msgs/msg/Cancel",
+                    type_definition=Definition("deploy_planner_msgs/msg/Cancel", "string other\n", ""))
+        w.write_serialized("/deploy/cancel", serialize_message(valid_message("cancel")), 1)
+    with BagReader(path) as reader:
+        (m,) = list(reader)
+    with pytest.raises(msg_adapters.DecodeError):
+        msg_adapters.decode(m.text)
