@@ -67,7 +67,12 @@ def request_id_of(raw) -> Optional[str]:
         tree = json.loads(raw)
     except (ValueError, RecursionError):
         return None
-    rid = tree.get("request_id") if isinstance(tree, dict) else None
+    return usable_request_id(tree.get("request_id") if isinstance(tree, dict) else None)
+
+
+def usable_request_id(rid) -> Optional[str]:
+    """``rid`` if it is a usable request id (a string of 1 to 128 characters, none a control
+    character; lone surrogates escaped), else None."""
     if isinstance(rid, str) and 1 <= len(rid) <= 128 and not _CONTROL.search(rid):
         return _utf8(rid)
     return None

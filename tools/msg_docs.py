@@ -33,9 +33,9 @@ def _uses(text: str):
     for line in text.splitlines():
         line = line.split("#", 1)[0].strip()
         m = re.match(r"^([A-Za-z][A-Za-z0-9_/]*)", line)
-        if not m or "=" in line.split()[1:2] or (len(line.split()) > 2 and line.split()[2] == "="):
+        if not m:
             continue
-        typ = m.group(1)
+        typ = m.group(1)  # (a constant's type is a primitive: never kept below)
         if typ[0].isupper() or "/" in typ:
             out.append(typ)
     return out

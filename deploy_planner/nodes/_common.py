@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import hashlib
-import json
 import re
 import sys
 import threading
@@ -71,8 +70,9 @@ def decode(msg, expected: str):
 
 def request_id_of(msg) -> Optional[str]:
     """The ``request_id`` of a received message (possibly an invalid one), if usable."""
-    rid = str(getattr(msg, "request_id", ""))
-    return msg_adapters.request_id_of('{"request_id": %s}' % json.dumps(rid)) if rid else None
+    from msg_adapters.status import usable_request_id
+
+    return usable_request_id(str(getattr(msg, "request_id", "")))
 
 
 def text_of(msg) -> str:

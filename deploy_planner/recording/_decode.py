@@ -13,15 +13,6 @@ from typing import Callable, Dict, Optional, Tuple
 
 from ._cdr import TYPE_NAME, message_text
 
-_PREFIX = "deploy_planner_msgs/msg/"
-
-
-def _documents() -> Dict[str, str]:
-    from msg_adapters.typed import TYPES
-
-    return {t.name: t.document for t in TYPES.values()}
-
-
 class MessageDecoder:
     """``decoder(schema_name, schema_text, data, encoding="ros2msg") -> text``, caching one
     decoder per schema; never raises (what cannot be read is a text saying why)."""
@@ -41,8 +32,9 @@ class MessageDecoder:
     def _make(name: str, schema_data: bytes, encoding: str) -> Callable[[bytes], str]:
         if name == TYPE_NAME:
             return message_text
-        short = name[len(_PREFIX):] if name.startswith(_PREFIX) else None
-        document = _documents().get(short) if short else None
+        from msg_adapters.typed import DOCUMENT_OF
+
+        document = DOCUMENT_OF.get(name)
         if document is None:
             return lambda data: f"(a {name} message: not a deploy_planner document)"
         if encoding != "ros2msg" or not schema_data:

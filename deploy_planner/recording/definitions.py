@@ -22,7 +22,7 @@ from ._cdr import STRING_MSG, STRING_TYPE_HASH, TYPE_NAME
 
 _PRIMITIVES = {"bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16",
                "int32", "uint32", "int64", "uint64", "string", "wstring"}
-_FIELD = re.compile(r"^\s*([A-Za-z][A-Za-z0-9_/]*)(?:<=\d+)?(?:\[[^\]]*\])?\s+([A-Za-z][A-Za-z0-9_]*)(\s*=)?")
+_FIELD = re.compile(r"^\s*([A-Za-z][A-Za-z0-9_/]*)(?:<=\d+)?(?:\[[^\]]*\])?\s+[A-Za-z]")
 
 
 class Definition(NamedTuple):
@@ -66,7 +66,7 @@ def _dependencies(pkg: str, text: str) -> List[str]:
     for line in text.splitlines():
         line = line.split("#", 1)[0]
         m = _FIELD.match(line)
-        if m is None or m.group(3):  # no field, or a constant
+        if m is None:  # (a constant's type is a primitive: skipped below)
             continue
         typ = m.group(1)
         if typ in _PRIMITIVES:

@@ -17,7 +17,7 @@ import json
 from typing import Any, Callable, Dict, NamedTuple, Optional
 
 from .. import codec
-from .._tree import dumps
+from .._tree import dumps, parse_json
 from ..errors import DecodeError
 from ..messages import EvalRequest, EvalResult
 from . import documents as _d
@@ -41,37 +41,27 @@ class MessageType(NamedTuple):
 
     @property
     def cls(self):
-        import deploy_planner_msgs.msg as m
-
-        return getattr(m, self.name)
+        return getattr(_d._msg(), self.name)
 
 
 def _problem_msg(d):
     """EvalProblem of eval_problem@1, whose texts are those of :func:`document_text` (the
     planner's received documents): their trees are turned into messages as they are, so that
     the evaluators digest the very texts the run id was made of."""
-    import deploy_planner_msgs.msg as m
-
-    msg = m.EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(_valid_tree(d["manifest"], "manifest")))
+    msg = _d._msg().EvalProblem(run_id=d["run_id"], manifest=_d.manifest_msg(_valid_tree(d["manifest"], "manifest")))
     if d["constraints"]:
         msg.constraints = [_d.constraints_msg(_valid_tree(d["constraints"], "constraints"))]
     return msg
 
 
 def _valid_tree(text: str, document: str) -> Dict[str, Any]:
-    tree = _load(text)
+    tree = parse_json(text)
     try:
         codec.decode_tree(tree, document)
     except DecodeError as exc:
         raise ValueError(f"eval_problem's {document} is not a valid {document} document "
                          f"({exc.path}: {exc.reason}); an EvalProblem carries a {TYPES[document].name}") from None
     return tree
-
-
-def _load(text):
-    from .._tree import parse_json
-
-    return parse_json(text)
 
 
 def _problem_tree(msg):
@@ -181,7 +171,7 @@ def message_path_of(path: str, text: str, document: str) -> str:
     :func:`document_text` wrote; e.g. a constraint found wrong when a run starts); ``path``
     itself if the text holds no message."""
     try:
-        return _d.message_path(path, TYPES[document].to_message(_load(text)))
+        return _d.message_path(path, TYPES[document].to_message(parse_json(text)))
     except Exception:  # noqa: BLE001 - only a nicer path
         return path
 

@@ -96,7 +96,6 @@ def from_parameters(path: str, params) -> Dict[str, Any]:
     """The nested mapping of a parameter list (DecodeError at ``path[k]`` for a bad name, a
     repeated one or one that is both a value and a level)."""
     tree: Dict[str, Any] = {}
-    levels = set()
     for k, p in enumerate(params):
         name = str(p.name)
         keys = name.split(".", MAX_LEVELS)
@@ -110,10 +109,9 @@ def from_parameters(path: str, params) -> Dict[str, Any]:
             level = ".".join(keys[:depth + 1])
             if key in node and not isinstance(node[key], dict):
                 raise DecodeError(f"{path}[{k}].name", f"{level!r} is set as a value and used as a level")
-            levels.add(level)
             node = node.setdefault(key, {})
         if keys[-1] in node:
-            what = "a level" if name in levels else "given twice"
+            what = "a level" if isinstance(node[keys[-1]], dict) else "given twice"
             raise DecodeError(f"{path}[{k}].name", f"setting {name[:64]!r} is {what}")
         node[keys[-1]] = _value(f"{path}[{k}]", p.value)
     return tree

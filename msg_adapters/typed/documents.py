@@ -32,6 +32,12 @@ def _opt(values) -> Optional[float]:
     return float(values[0]) if len(values) else None
 
 
+def _put_opt(tree: Dict[str, Any], key: str, values) -> None:
+    """``tree[key]`` = the value of a float64[<=1] field, when it holds one."""
+    if len(values):
+        tree[key] = float(values[0])
+
+
 def _opt_list(x) -> List[float]:
     return [] if x is None else [float(x)]
 
@@ -66,9 +72,7 @@ def orbit_msg(d: Dict[str, Any]):
 def orbit_tree(o) -> Dict[str, Any]:
     d = {"a": float(o.a_du), "e": float(o.e), "i": float(o.i_deg), "raan": float(o.raan_deg),
          "argp": float(o.argp_deg), "nu": float(o.nu_deg)}
-    lt = _opt(o.ltan_h)
-    if lt is not None:
-        d["ltan_h"] = lt
+    _put_opt(d, "ltan_h", o.ltan_h)
     return d
 
 
@@ -86,9 +90,7 @@ def _vehicle_tree(v):
     d = {"dry_mass": float(v.dry_mass_kg), "propellant": float(v.propellant_kg), "isp": float(v.isp_s),
          "thrust": float(v.thrust_n), "n_thrusters": int(v.n_thrusters),
          "propulsion": PROPULSION[p] if 0 <= p < len(PROPULSION) else p}
-    cap = _opt(v.payload_capacity_kg)
-    if cap is not None:
-        d["payload_capacity"] = cap
+    _put_opt(d, "payload_capacity", v.payload_capacity_kg)
     return d
 
 
@@ -107,9 +109,7 @@ def manifest_tree(msg):
     sats = []
     for s in msg.satellites:
         sd = {"id": str(s.id), "mass": float(s.mass_kg), "orbit": orbit_tree(s.orbit)}
-        slot = _opt(s.slot_deg)
-        if slot is not None:
-            sd["slot"] = slot
+        _put_opt(sd, "slot", s.slot_deg)
         sats.append(sd)
     d = {"schema": "manifest@1", "id": str(msg.id), "body": str(msg.body), "strategy": str(msg.strategy),
          "start_epoch": _epoch_text("$.start_epoch", msg.start_epoch),
@@ -135,10 +135,8 @@ def constraints_msg(d):
 
 def constraints_tree(msg):
     d = {"schema": "constraints@1", "penalty_factor": float(msg.penalty_factor)}
-    for key, field in (("max_mission_days", msg.max_mission_days), ("propellant_budget", msg.propellant_budget_kg)):
-        v = _opt(field)
-        if v is not None:
-            d[key] = v
+    _put_opt(d, "max_mission_days", msg.max_mission_days)
+    _put_opt(d, "propellant_budget", msg.propellant_budget_kg)
     deadlines = {}
     for k, r in enumerate(msg.max_release_days):
         sid = str(r.satellite_id)
@@ -249,9 +247,7 @@ def _event_tree(path: str, ev):
     k = int(ev.kind)
     det: Dict[str, Any] = {key: str(getattr(ev, key)) for key in _DETAIL_TEXTS if getattr(ev, key)}
     for key, field in _DETAIL_NUMBERS.items():
-        v = _opt(getattr(ev, field))
-        if v is not None:
-            det[key] = v
+        _put_opt(det, key, getattr(ev, field))
     if len(ev.elements):
         det["elements"] = orbit_tree(ev.elements[0])
     if len(ev.durations):
@@ -314,10 +310,8 @@ def status_tree(msg):
     d = {"schema": "status@2", "run_id": str(msg.run_id), "state": str(msg.state),
          "generation": int(msg.generation), "evaluations": int(msg.evaluations),
          "front_size": int(msg.front_size)}
-    for key in ("hypervolume", "eta_s"):
-        v = _opt(getattr(msg, key))
-        if v is not None:
-            d[key] = v
+    _put_opt(d, "hypervolume", msg.hypervolume)
+    _put_opt(d, "eta_s", msg.eta_s)
     if msg.node:
         d["node"] = str(msg.node)
     if msg.request_id:

@@ -12,19 +12,12 @@ import re
 
 import numpy as np
 
+from .._common import encode_leg
 from ..errors import DecodeError
 from ..evaluation import MAX_WIDTH
 from ..messages import EvalRequest, EvalResult, ProblemRef
-from ..schemas import MAX_ROWS
-from .documents import leg_msg, leg_tree
-
-_CONTROL = re.compile("[\u0000-\u001f\u007f]")
-
-
-def _msg():
-    import deploy_planner_msgs.msg as m
-
-    return m
+from ..schemas import _CONTROL, MAX_ROWS
+from .documents import _msg, leg_msg, leg_tree
 
 
 def _float64s(values) -> array.array:
@@ -81,8 +74,7 @@ def request_from_msg(msg) -> EvalRequest:
         raise DecodeError("$.n_candidates", f"must be 1 to {MAX_ROWS}, got {n}")
     if not 1 <= k <= MAX_WIDTH:
         raise DecodeError("$.width", f"must be 1 to {MAX_WIDTH}, got {k}")
-    a = np.frombuffer(memoryview(msg.candidates).cast("B"), dtype=np.float64) \
-        if isinstance(msg.candidates, array.array) else np.asarray(msg.candidates, dtype=np.float64)
+    a = _values(msg.candidates)
     if a.size != n * k:
         raise DecodeError("$.candidates", f"holds {a.size} values; {n} candidates of width {k} need {n * k}")
     a = a.reshape(n, k)
@@ -97,17 +89,11 @@ def request_from_msg(msg) -> EvalRequest:
 def result_msg(r: EvalResult):
     m = _msg()
     c = np.asarray(r.costs, dtype=np.float64).reshape(-1, 2)
-    legs = [] if r.legs is None else [m.CandidateLegs(legs=[leg_msg(_leg_doc(leg)) for leg in row])
+    legs = [] if r.legs is None else [m.CandidateLegs(legs=[leg_msg(encode_leg(leg)) for leg in row])
                                        for row in r.legs]
     return m.EvalResult(request_id=r.request_id, problem=_problem_msg(r.problem),
                         propellant_kg=_float64s(c[:, 0]), duration_d=_float64s(c[:, 1]), legs=legs,
                         evaluator=r.evaluator)
-
-
-def _leg_doc(leg):
-    from .._common import encode_leg
-
-    return encode_leg(leg)
 
 
 def _values(x) -> np.ndarray:
